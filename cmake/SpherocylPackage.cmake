@@ -1,0 +1,40 @@
+# Compile the SPHEROCYL styles into the LAMMPS library target without editing LAMMPS.
+#
+# LAMMPS keeps its style lists in global CMake properties (StyleHeaderUtils), so after
+# add_subdirectory(<lammps>/cmake) we register our headers and regenerate the style headers
+# into LAMMPS's own styles folder.
+set(SPHEROCYL_SRC_DIR ${SPHEROCYL_DIR}/src)
+set(SPHEROCYL_KOKKOS_DIR ${SPHEROCYL_DIR}/kokkos)
+set(LAMMPS_STYLES_DIR ${CMAKE_BINARY_DIR}/lammps/styles)
+
+file(GLOB SPHEROCYL_SOURCES CONFIGURE_DEPENDS ${SPHEROCYL_SRC_DIR}/[^.]*.cpp)
+RegisterStyles(${SPHEROCYL_SRC_DIR})
+target_sources(lammps PRIVATE ${SPHEROCYL_SOURCES})
+target_include_directories(lammps PUBLIC $<BUILD_INTERFACE:${SPHEROCYL_SRC_DIR}>)
+
+if(PKG_KOKKOS)
+  set_property(GLOBAL PROPERTY SPHEROCYL_KOKKOS_SOURCES "")
+  RegisterStylesExt(${SPHEROCYL_KOKKOS_DIR} kokkos SPHEROCYL_KOKKOS_SOURCES)
+  get_property(_kk_sources GLOBAL PROPERTY SPHEROCYL_KOKKOS_SOURCES)
+  file(GLOB _kk_support CONFIGURE_DEPENDS ${SPHEROCYL_KOKKOS_DIR}/[^.]*.cpp)
+  list(APPEND _kk_sources ${_kk_support})
+  list(REMOVE_DUPLICATES _kk_sources)
+  target_sources(lammps PRIVATE ${_kk_sources})
+  target_include_directories(lammps PUBLIC $<BUILD_INTERFACE:${SPHEROCYL_KOKKOS_DIR}>)
+  target_compile_definitions(lammps PUBLIC $<BUILD_INTERFACE:SPHEROCYL_KOKKOS>)
+endif()
+
+GenerateStyleHeaders(${LAMMPS_STYLES_DIR})
+
+# FFTW3 for the density/vorticity mode analysis compute, when available.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(SPHEROCYL_FFTW3 QUIET IMPORTED_TARGET fftw3)
+endif()
+if(SPHEROCYL_FFTW3_FOUND)
+  target_link_libraries(lammps PRIVATE PkgConfig::SPHEROCYL_FFTW3)
+  target_compile_definitions(lammps PRIVATE SPHEROCYL_FFTW3)
+endif()
+
+# The package as a LAMMPS "installed package" name in lmp -h is LAMMPS's own list; our styles
+# show up in the style lists, which is what users look for.

@@ -1,0 +1,174 @@
+/* ----------------------------------------------------------------------
+   SPHEROCYL package for LAMMPS: soft spherocylinders.
+------------------------------------------------------------------------- */
+
+#include "atom_vec_spherocyl.h"
+
+#include "atom.h"
+#include "error.h"
+#include "spherocyl_inertia.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+static constexpr char LENGTH_FIELD[] = "length";
+
+/* ---------------------------------------------------------------------- */
+
+AtomVecSpherocyl::AtomVecSpherocyl(LAMMPS *lmp) : AtomVec(lmp), length(nullptr)
+{
+  mass_type = PER_ATOM;
+  molecular = Atom::ATOMIC;
+
+  atom->radius_flag = atom->rmass_flag = atom->omega_flag = atom->torque_flag = 1;
+  atom->quat_flag = 1;
+
+  register_length_field();
+
+  // the pair style needs the full shape and orientation of ghosts;
+  // omega travels with ghost velocities for the contact point velocity
+
+  fields_grow = {"radius", "rmass", "omega", "torque", "quat", LENGTH_FIELD};
+  fields_copy = {"radius", "rmass", "omega", "quat", LENGTH_FIELD};
+  fields_comm = {"quat"};
+  fields_comm_vel = {"quat", "omega"};
+  fields_reverse = {"torque"};
+  fields_border = {"radius", "rmass", "quat", LENGTH_FIELD};
+  fields_border_vel = {"radius", "rmass", "quat", LENGTH_FIELD, "omega"};
+  fields_exchange = {"radius", "rmass", "omega", "quat", LENGTH_FIELD};
+  fields_restart = {"radius", "rmass", "omega", "quat", LENGTH_FIELD};
+  fields_create = {"radius", "rmass", "omega", "quat", LENGTH_FIELD};
+  fields_data_atom = {"id", "type", "radius", LENGTH_FIELD, "rmass", "x", "quat"};
+  fields_data_vel = {"id", "v", "omega"};
+}
+
+/* ----------------------------------------------------------------------
+   Atom has no rod length: register our own per-atom vector. A second atom_style command
+   deletes the old AtomVec first, so an existing entry is pointed at this instance.
+------------------------------------------------------------------------- */
+
+void AtomVecSpherocyl::register_length_field()
+{
+  for (auto &item : atom->peratom) {
+    if (item.name == LENGTH_FIELD) {
+      item.address = &length;
+      return;
+    }
+  }
+  atom->add_peratom(LENGTH_FIELD, &length, Atom::DOUBLE, 0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSpherocyl::process_args(int narg, char ** /*arg*/)
+{
+  if (narg != 0) error->all(FLERR, "Illegal atom_style spherocyl command: it takes no arguments");
+  setup_fields();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSpherocyl::grow_pointers()
+{
+  radius = atom->radius;
+  rmass = atom->rmass;
+  omega = atom->omega;
+  quat = atom->quat;
+}
+
+/* ----------------------------------------------------------------------
+   default for create_atoms: sphere of diameter 1 and density 1, body frame = space frame
+------------------------------------------------------------------------- */
+
+void AtomVecSpherocyl::create_atom_post(int ilocal)
+{
+  length[ilocal] = 0.0;
+  radius[ilocal] = 0.5;
+  rmass[ilocal] = SpherocylKernel::volume(0.5, 0.0);
+  quat[ilocal][0] = 1.0;
+  quat[ilocal][1] = quat[ilocal][2] = quat[ilocal][3] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   Atoms line: atom-ID atom-type diameter length density x y z quatw quati quatj quatk
+------------------------------------------------------------------------- */
+
+void AtomVecSpherocyl::data_atom_post(int ilocal)
+{
+  const double diameter = radius[ilocal];
+  const double len = length[ilocal];
+  const double rho = rmass[ilocal];
+
+  if (!(diameter > 0.0))
+    error->one(FLERR, "Invalid diameter {} in Atoms section of data file: must be > 0", diameter);
+  if (!(len >= 0.0))
+    error->one(FLERR, "Invalid length {} in Atoms section of data file: must be >= 0", len);
+  if (!(rho > 0.0))
+    error->one(FLERR, "Invalid density {} in Atoms section of data file: must be > 0", rho);
+
+  double *q = quat[ilocal];
+  const double qnorm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (!(qnorm > 0.0) || !std::isfinite(qnorm))
+    error->one(FLERR, "Invalid quaternion {} {} {} {} in Atoms section of data file: "
+               "must be non-zero", q[0], q[1], q[2], q[3]);
+  for (int k = 0; k < 4; k++) q[k] /= qnorm;
+
+  set_shape(ilocal, diameter, len, rho);
+  omega[ilocal][0] = omega[ilocal][1] = omega[ilocal][2] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   write_data writes diameter and density, as read
+------------------------------------------------------------------------- */
+
+void AtomVecSpherocyl::pack_data_pre(int ilocal)
+{
+  radius_one = radius[ilocal];
+  rmass_one = rmass[ilocal];
+  rmass[ilocal] = density(ilocal);
+  radius[ilocal] = 2.0 * radius_one;
+}
+
+void AtomVecSpherocyl::pack_data_post(int ilocal)
+{
+  radius[ilocal] = radius_one;
+  rmass[ilocal] = rmass_one;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSpherocyl::set_shape(int i, double diameter, double len, double rho)
+{
+  radius[i] = 0.5 * diameter;
+  length[i] = len;
+  rmass[i] = rho * SpherocylKernel::volume(radius[i], len);
+}
+
+double AtomVecSpherocyl::density(int i) const
+{
+  return rmass[i] / SpherocylKernel::volume(radius[i], length[i]);
+}
+
+/* ----------------------------------------------------------------------
+   extra per-atom properties for compute property/atom and dump custom
+------------------------------------------------------------------------- */
+
+int AtomVecSpherocyl::property_atom(const std::string &name)
+{
+  if (name == "length") return 0;
+  if (name == "density") return 1;
+  return -1;
+}
+
+void AtomVecSpherocyl::pack_property_atom(int index, double *buf, int nvalues, int groupbit)
+{
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  int n = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (mask[i] & groupbit) buf[n] = (index == 0) ? length[i] : density(i);
+    else buf[n] = 0.0;
+    n += nvalues;
+  }
+}

@@ -1,0 +1,48 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPHEROCYL package for LAMMPS: soft spherocylinders.
+------------------------------------------------------------------------- */
+
+// Volume, mass and principal moments of inertia of a solid spherocylinder:
+// a cylinder of radius r and length l along the body z axis with two hemispherical caps.
+
+#ifndef LMP_SPHEROCYL_INERTIA_H
+#define LMP_SPHEROCYL_INERTIA_H
+
+#include "spherocyl_inline.h"
+
+namespace SpherocylKernel {
+
+static constexpr double PI = 3.14159265358979323846;
+
+SPHEROCYL_INLINE double volume(double r, double l)
+{
+  return PI * r * r * l + 4.0 / 3.0 * PI * r * r * r;
+}
+
+// Moment about the symmetry (body z) axis, for density rho.
+SPHEROCYL_INLINE double inertia_parallel(double rho, double r, double l)
+{
+  const double r4 = r * r * r * r;
+  return rho * PI * r4 * (0.5 * l + 8.0 / 15.0 * r);
+}
+
+// Moment about an axis through the centre perpendicular to the rod.
+// Cylinder: m_c (r^2/4 + l^2/12); each cap: centre of mass 3r/8 from its flat face,
+// I_cm = 83/320 m_h r^2, shifted by (l/2 + 3r/8)^2.
+SPHEROCYL_INLINE double inertia_perpendicular(double rho, double r, double l)
+{
+  const double r2 = r * r, r3 = r2 * r, r4 = r3 * r, r5 = r4 * r;
+  return rho * PI * (l * l * l * r2 / 12.0 + l * l * r3 / 3.0 + 0.75 * l * r4 + 8.0 / 15.0 * r5);
+}
+
+// Principal moments {I_perp, I_perp, I_par} for mass m (density from m and the volume).
+SPHEROCYL_INLINE void principal_inertia(double m, double r, double l, double inertia[3])
+{
+  const double rho = m / volume(r, l);
+  inertia[0] = inertia[1] = inertia_perpendicular(rho, r, l);
+  inertia[2] = inertia_parallel(rho, r, l);
+}
+
+}    // namespace SpherocylKernel
+
+#endif

@@ -1,0 +1,18 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPHEROCYL package for LAMMPS: soft spherocylinders.
+------------------------------------------------------------------------- */
+
+// Marks the small physics kernels so that the same code runs on the host (CPU styles)
+// and inside Kokkos kernels (/kk styles). Without Kokkos it is a plain inline.
+
+#ifndef LMP_SPHEROCYL_INLINE_H
+#define LMP_SPHEROCYL_INLINE_H
+
+#if defined(SPHEROCYL_KOKKOS) || defined(LMP_KOKKOS)
+#include <Kokkos_Macros.hpp>
+#define SPHEROCYL_INLINE KOKKOS_INLINE_FUNCTION
+#else
+#define SPHEROCYL_INLINE inline
+#endif
+
+#endif

@@ -1,0 +1,134 @@
+/* ----------------------------------------------------------------------
+   SPHEROCYL package for LAMMPS: soft spherocylinders.
+------------------------------------------------------------------------- */
+
+#include "spherocyl_set.h"
+
+#include "atom.h"
+#include "atom_vec_spherocyl.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "group.h"
+#include "math_const.h"
+#include "random_park.h"
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+
+using namespace LAMMPS_NS;
+using MathConst::MY_2PI;
+
+/* ---------------------------------------------------------------------- */
+
+void SpherocylSet::command(int narg, char **arg)
+{
+  if (domain->box_exist == 0) error->all(FLERR, "spherocyl/set command before simulation box is defined");
+  if (narg < 3) utils::missing_cmd_args(FLERR, "spherocyl/set", error);
+
+  auto avec = dynamic_cast<AtomVecSpherocyl *>(atom->style_match("spherocyl"));
+  if (!avec) error->all(FLERR, "spherocyl/set requires atom_style spherocyl");
+
+  const int igroup = group->find(arg[0]);
+  if (igroup < 0) error->all(FLERR, "spherocyl/set: could not find group ID {}", arg[0]);
+  const int groupbit = group->bitmask[igroup];
+
+  double diameter = -1.0, len = -1.0, rho = -1.0;
+  enum { KEEP, GIVEN, RANDOM, AXIS } orient = KEEP;
+  double qgiven[4] = {1.0, 0.0, 0.0, 0.0};
+  int seed = 0;
+
+  int iarg = 1;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "diameter") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "spherocyl/set diameter", error);
+      diameter = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(diameter > 0.0)) error->all(FLERR, "spherocyl/set diameter {} must be > 0", diameter);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "length") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "spherocyl/set length", error);
+      len = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(len >= 0.0)) error->all(FLERR, "spherocyl/set length {} must be >= 0", len);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "density") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "spherocyl/set density", error);
+      rho = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(rho > 0.0)) error->all(FLERR, "spherocyl/set density {} must be > 0", rho);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "quat") == 0) {
+      if (iarg + 5 > narg) utils::missing_cmd_args(FLERR, "spherocyl/set quat", error);
+      double norm = 0.0;
+      for (int k = 0; k < 4; k++) {
+        qgiven[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+        norm += qgiven[k] * qgiven[k];
+      }
+      if (!(norm > 0.0)) error->all(FLERR, "spherocyl/set quat must be non-zero");
+      norm = std::sqrt(norm);
+      for (double &q : qgiven) q /= norm;
+      orient = GIVEN;
+      iarg += 5;
+    } else if (strcmp(arg[iarg], "axis") == 0) {
+      // rotation taking the body z axis onto the given direction
+      if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "spherocyl/set axis", error);
+      double a[3];
+      for (int k = 0; k < 3; k++) a[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+      const double na = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+      if (!(na > 0.0)) error->all(FLERR, "spherocyl/set axis must be non-zero");
+      for (double &ak : a) ak /= na;
+      // q = (1 + z.a, z x a) normalised; z x a = (-a_y, a_x, 0)
+      double q[4] = {1.0 + a[2], -a[1], a[0], 0.0};
+      double nq = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+      if (nq < 1.0e-12) {    // a = -z: half turn about x
+        q[0] = 0.0; q[1] = 1.0; q[2] = 0.0; nq = 1.0;
+      }
+      for (int k = 0; k < 4; k++) qgiven[k] = q[k] / nq;
+      orient = AXIS;
+      iarg += 4;
+    } else if (strcmp(arg[iarg], "quat/random") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "spherocyl/set quat/random", error);
+      seed = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (seed <= 0) error->all(FLERR, "spherocyl/set quat/random seed {} must be > 0", seed);
+      orient = RANDOM;
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Unknown spherocyl/set keyword: {}", arg[iarg]);
+    }
+  }
+
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **x = atom->x;
+  double **quat = atom->quat;
+  std::unique_ptr<RanPark> random;
+  if (orient == RANDOM) random = std::make_unique<RanPark>(lmp, seed);
+
+  bigint nlocal_set = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double d_i = diameter > 0.0 ? diameter : 2.0 * atom->radius[i];
+    const double l_i = len >= 0.0 ? len : avec->length[i];
+    const double rho_i = rho > 0.0 ? rho : avec->density(i);
+    avec->set_shape(i, d_i, l_i, rho_i);
+
+    if (orient == GIVEN || orient == AXIS) {
+      for (int k = 0; k < 4; k++) quat[i][k] = qgiven[k];
+    } else if (orient == RANDOM) {
+      // uniform on the unit 3-sphere, seeded by position so the result is independent of ranks
+      random->reset(seed, x[i]);
+      const double s = random->uniform();
+      const double t1 = std::sqrt(1.0 - s), t2 = std::sqrt(s);
+      const double theta1 = MY_2PI * random->uniform();
+      const double theta2 = MY_2PI * random->uniform();
+      quat[i][0] = std::cos(theta2) * t2;
+      quat[i][1] = std::sin(theta1) * t1;
+      quat[i][2] = std::cos(theta1) * t1;
+      quat[i][3] = std::sin(theta2) * t2;
+    }
+    nlocal_set++;
+  }
+
+  bigint nall_set = 0;
+  MPI_Allreduce(&nlocal_set, &nall_set, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (comm->me == 0) utils::logmesg(lmp, "  spherocyl/set: {} rods set\n", nall_set);
+}

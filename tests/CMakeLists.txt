@@ -1,0 +1,59 @@
+# SPHEROCYL tests. Labels: unit, physics, mpi, restart, input, kokkos.
+find_package(GTest REQUIRED)
+find_package(Python3 COMPONENTS Interpreter)
+set(SPHEROCYL_PYTHON /usr/bin/python3 CACHE FILEPATH
+    "Python with numpy (Debian's python3-numpy) for the analysis tests")
+
+# Unit tests of the header-only kernels: no LAMMPS needed.
+file(GLOB _unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+foreach(_src ${_unit_sources})
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(${_name} ${_src})
+  target_include_directories(${_name} PRIVATE ${SPHEROCYL_DIR}/src)
+  target_link_libraries(${_name} PRIVATE GTest::gtest_main)
+  add_test(NAME unit.${_name} COMMAND ${_name})
+  set_tests_properties(unit.${_name} PROPERTIES LABELS unit)
+endforeach()
+
+# LAMMPS-level tests: gtest programs that drive LAMMPS through its C++ API.
+add_library(spherocyl_testing STATIC lammps/lammps_fixture.cpp)
+target_include_directories(spherocyl_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lammps
+                           ${SPHEROCYL_DIR}/src)
+target_link_libraries(spherocyl_testing PUBLIC lammps GTest::gtest)
+target_compile_definitions(spherocyl_testing PUBLIC
+  SPHEROCYL_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  SPHEROCYL_POTENTIALS_DIR="${SPHEROCYL_DIR}/potentials")
+
+# name -> label
+set(SPHEROCYL_LAMMPS_TESTS "")
+file(GLOB _lmp_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_*.cpp)
+foreach(_src ${_lmp_sources})
+  get_filename_component(_name ${_src} NAME_WE)
+  file(STRINGS ${_src} _label REGEX "^// ctest-label: ")
+  string(REGEX REPLACE "^// ctest-label: *" "" _label "${_label}")
+  if(NOT _label)
+    set(_label physics)
+  endif()
+  add_executable(${_name} ${_src})
+  target_link_libraries(${_name} PRIVATE spherocyl_testing)
+  add_test(NAME ${_label}.${_name} COMMAND ${_name})
+  set_tests_properties(${_label}.${_name} PROPERTIES LABELS "${_label}"
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
+
+# Script tests: run build/lmp (also under mpirun) and check with Python.
+set(SPHEROCYL_LMP $<TARGET_FILE:lmp>)
+find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
+file(GLOB _script_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_*.py)
+foreach(_src ${_script_tests})
+  get_filename_component(_name ${_src} NAME_WE)
+  file(STRINGS ${_src} _label REGEX "^# ctest-label: ")
+  string(REGEX REPLACE "^# ctest-label: *" "" _label "${_label}")
+  if(NOT _label)
+    set(_label physics)
+  endif()
+  add_test(NAME ${_label}.${_name}
+           COMMAND ${SPHEROCYL_PYTHON} ${_src} --lmp ${SPHEROCYL_LMP}
+                   --mpirun ${MPIEXEC_EXECUTABLE} --workdir ${CMAKE_CURRENT_BINARY_DIR}/${_name})
+  set_tests_properties(${_label}.${_name} PROPERTIES LABELS "${_label}" SKIP_RETURN_CODE 77)
+endforeach()

@@ -1,0 +1,144 @@
+#include "lammps_fixture.h"
+
+#include "atom_vec_spherocyl.h"
+#include "exceptions.h"
+#include "input.h"
+#include "modify.h"
+#include "compute.h"
+#include "variable.h"
+
+#include <mpi.h>
+
+#include <cstdlib>
+#include <fstream>
+
+using namespace LAMMPS_NS;
+
+namespace SpherocylTest {
+
+static bool verbose()
+{
+  const char *v = std::getenv("SPHEROCYL_TEST_VERBOSE");
+  return v && v[0] == '1';
+}
+
+Lammps::Lammps()
+{
+  std::vector<const char *> args = {"spherocyl_test", "-nocite"};
+  if (!verbose()) {
+    args.insert(args.end(), {"-log", "none", "-screen", "none"});
+  }
+  lmp_ = new LAMMPS(args.size(), const_cast<char **>(args.data()), MPI_COMM_WORLD);
+}
+
+Lammps::~Lammps()
+{
+  delete lmp_;
+}
+
+void Lammps::cmd(const std::string &line)
+{
+  lmp_->input->one(line);
+}
+
+void Lammps::cmds(const std::vector<std::string> &lines)
+{
+  for (const auto &line : lines) cmd(line);
+}
+
+void Lammps::file(const std::string &path)
+{
+  lmp_->input->file(path.c_str());
+}
+
+std::string Lammps::error_of(const std::string &line)
+{
+  return error_of(std::vector<std::string>{line});
+}
+
+std::string Lammps::error_of(const std::vector<std::string> &lines)
+{
+  try {
+    for (const auto &line : lines) cmd(line);
+  } catch (LAMMPSAbortException &e) {
+    return e.what();
+  } catch (LAMMPSException &e) {
+    return e.what();
+  }
+  return "";
+}
+
+double Lammps::thermo(const std::string &keyword)
+{
+  return lmp_->input->variable->compute_equal(keyword);
+}
+
+double Lammps::variable(const std::string &name)
+{
+  return lmp_->input->variable->compute_equal("v_" + name);
+}
+
+double Lammps::compute_scalar(const std::string &id)
+{
+  Compute *c = lmp_->modify->get_compute_by_id(id);
+  if (!c) throw std::runtime_error("no compute " + id);
+  return c->compute_scalar();
+}
+
+int Lammps::index_of(int tag)
+{
+  for (int i = 0; i < atom()->nlocal; i++)
+    if (atom()->tag[i] == tag) return i;
+  return -1;
+}
+
+double *Lammps::length()
+{
+  auto avec = dynamic_cast<AtomVecSpherocyl *>(atom()->style_match("spherocyl"));
+  return avec ? avec->length : nullptr;
+}
+
+std::map<int, AtomState> snapshot(Lammps &l)
+{
+  std::map<int, AtomState> out;
+  Atom *a = l.atom();
+  double *len = l.length();
+  for (int i = 0; i < a->nlocal; i++) {
+    AtomState s{};
+    for (int k = 0; k < 3; k++) {
+      s.x[k] = a->x[i][k];
+      s.v[k] = a->v[i][k];
+      s.omega[k] = a->omega ? a->omega[i][k] : 0.0;
+    }
+    for (int k = 0; k < 4; k++) s.quat[k] = a->quat ? a->quat[i][k] : 0.0;
+    s.radius = a->radius ? a->radius[i] : 0.0;
+    s.length = len ? len[i] : 0.0;
+    s.rmass = a->rmass ? a->rmass[i] : 0.0;
+    out[a->tag[i]] = s;
+  }
+  return out;
+}
+
+std::string temp_path(const std::string &name)
+{
+  const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string prefix = info ? std::string(info->test_suite_name()) + "_" + info->name() + "_" : "";
+  return prefix + name;
+}
+
+void write_file(const std::string &path, const std::string &text)
+{
+  std::ofstream out(path);
+  out << text;
+}
+
+}    // namespace SpherocylTest
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  const int rc = RUN_ALL_TESTS();
+  MPI_Finalize();
+  return rc;
+}

@@ -1,0 +1,220 @@
+// ctest-label: input
+// atom_style spherocyl: data file reading, mass from density, quaternion normalisation,
+// write_data / read_data round trip, restart round trip, spherocyl/set, bad input errors.
+#include "lammps_fixture.h"
+
+#include "spherocyl_inertia.h"
+
+#include <cmath>
+
+using namespace SpherocylTest;
+
+namespace {
+
+const char *DATA = R"(SPHEROCYL test data
+
+3 atoms
+2 atom types
+
+-1 1 xlo xhi
+-1 1 ylo yhi
+-1 1 zlo zhi
+
+Atoms # spherocyl
+
+1 1 0.02 0.04 2600 0.0 0.0 0.0 1 0 0 0
+2 2 0.03 0.0  1000 0.5 0.1 0.2 2 0 0 0
+3 1 0.01 0.10 2600 -0.5 0.3 0.4 1 1 1 1
+
+Velocities
+
+1 1.0 2.0 3.0 0.1 0.2 0.3
+2 0.0 0.0 0.0 0.0 0.0 0.0
+3 -1.0 0.5 0.2 1.0 -2.0 3.0
+)";
+
+std::string data_with_line(const std::string &atom_line)
+{
+  std::string d = R"(SPHEROCYL bad data
+
+1 atoms
+1 atom types
+
+-1 1 xlo xhi
+-1 1 ylo yhi
+-1 1 zlo zhi
+
+Atoms # spherocyl
+
+)";
+  return d + atom_line + "\n";
+}
+
+void setup(Lammps &l, const std::string &data_file)
+{
+  l.cmds({"units si", "atom_style spherocyl", "atom_modify map array", "read_data " + data_file});
+}
+
+}    // namespace
+
+TEST(AtomStyle, ReadsDataFile)
+{
+  Lammps l;
+  const std::string f = temp_path("in.data");
+  write_file(f, DATA);
+  setup(l, f);
+  ASSERT_EQ(l.atom()->natoms, 3);
+  const int i1 = l.index_of(1), i2 = l.index_of(2), i3 = l.index_of(3);
+  EXPECT_DOUBLE_EQ(l.atom()->radius[i1], 0.01);
+  EXPECT_DOUBLE_EQ(l.length()[i1], 0.04);
+  EXPECT_NEAR(l.atom()->rmass[i1], 2600.0 * SpherocylKernel::volume(0.01, 0.04), 1e-15);
+  EXPECT_NEAR(l.atom()->rmass[i2], 1000.0 * 4.0 / 3.0 * M_PI * 0.015 * 0.015 * 0.015, 1e-15);
+  // quaternions are normalised on read
+  EXPECT_DOUBLE_EQ(l.atom()->quat[i2][0], 1.0);
+  for (int k = 0; k < 4; k++) EXPECT_DOUBLE_EQ(l.atom()->quat[i3][k], 0.5);
+  EXPECT_DOUBLE_EQ(l.atom()->omega[i3][1], -2.0);
+  EXPECT_DOUBLE_EQ(l.atom()->v[i1][2], 3.0);
+}
+
+TEST(AtomStyle, WriteDataRoundTrip)
+{
+  const std::string f = temp_path("in.data"), g = temp_path("out.data");
+  write_file(f, DATA);
+  std::map<int, AtomState> a, b;
+  {
+    Lammps l;
+    setup(l, f);
+    l.cmd("write_data " + g);
+    a = snapshot(l);
+  }
+  {
+    Lammps l;
+    setup(l, g);
+    b = snapshot(l);
+  }
+  ASSERT_EQ(a.size(), b.size());
+  for (auto &[tag, s] : a) {
+    const auto &t = b.at(tag);
+    for (int k = 0; k < 3; k++) {
+      EXPECT_EQ(s.x[k], t.x[k]);
+      EXPECT_EQ(s.v[k], t.v[k]);
+      EXPECT_EQ(s.omega[k], t.omega[k]);
+    }
+    for (int k = 0; k < 4; k++) EXPECT_NEAR(s.quat[k], t.quat[k], 1e-16);
+    EXPECT_EQ(s.radius, t.radius);
+    EXPECT_EQ(s.length, t.length);
+    EXPECT_NEAR(s.rmass / t.rmass, 1.0, 1e-15);
+  }
+}
+
+TEST(AtomStyle, RestartRoundTrip)
+{
+  const std::string f = temp_path("in.data"), r = temp_path("state.restart");
+  write_file(f, DATA);
+  std::map<int, AtomState> a, b;
+  {
+    Lammps l;
+    setup(l, f);
+    l.cmd("write_restart " + r);
+    a = snapshot(l);
+  }
+  {
+    Lammps l;
+    l.cmds({"atom_modify map array", "read_restart " + r});
+    EXPECT_STREQ(l.atom()->atom_style, "spherocyl");
+    b = snapshot(l);
+  }
+  ASSERT_EQ(a.size(), b.size());
+  for (auto &[tag, s] : a) {
+    const auto &t = b.at(tag);
+    for (int k = 0; k < 3; k++) EXPECT_EQ(s.x[k], t.x[k]);
+    for (int k = 0; k < 3; k++) EXPECT_EQ(s.omega[k], t.omega[k]);
+    for (int k = 0; k < 4; k++) EXPECT_EQ(s.quat[k], t.quat[k]);
+    EXPECT_EQ(s.radius, t.radius);
+    EXPECT_EQ(s.length, t.length);
+    EXPECT_EQ(s.rmass, t.rmass);
+  }
+}
+
+TEST(AtomStyle, AtomStyleTwice)
+{
+  Lammps l;
+  l.cmds({"atom_style spherocyl", "atom_style spherocyl", "region b block 0 1 0 1 0 1",
+          "create_box 1 b", "create_atoms 1 single 0.5 0.5 0.5"});
+  ASSERT_NE(l.length(), nullptr);
+  EXPECT_EQ(l.length()[0], 0.0);
+  EXPECT_DOUBLE_EQ(l.atom()->quat[0][0], 1.0);
+}
+
+TEST(AtomStyle, SetCommand)
+{
+  Lammps l;
+  l.cmds({"units si", "atom_style spherocyl", "atom_modify map array", "region b block 0 1 0 1 0 1",
+          "create_box 1 b", "create_atoms 1 random 20 4711 NULL",
+          "spherocyl/set all diameter 0.02 length 0.05 density 2600 quat/random 99"});
+  const double m = 2600.0 * SpherocylKernel::volume(0.01, 0.05);
+  for (int i = 0; i < l.atom()->nlocal; i++) {
+    EXPECT_DOUBLE_EQ(l.atom()->radius[i], 0.01);
+    EXPECT_DOUBLE_EQ(l.length()[i], 0.05);
+    EXPECT_NEAR(l.atom()->rmass[i] / m, 1.0, 1e-14);
+    const double *q = l.atom()->quat[i];
+    EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-14);
+  }
+  // orientation along a given axis: body z onto (1,1,0)/sqrt(2)
+  l.cmd("spherocyl/set all axis 1 1 0");
+  const double *q = l.atom()->quat[0];
+  // third column of the rotation matrix
+  const double zx = 2 * (q[1] * q[3] + q[0] * q[2]);
+  const double zy = 2 * (q[2] * q[3] - q[0] * q[1]);
+  const double zz = q[0] * q[0] - q[1] * q[1] - q[2] * q[2] + q[3] * q[3];
+  EXPECT_NEAR(zx, M_SQRT1_2, 1e-14);
+  EXPECT_NEAR(zy, M_SQRT1_2, 1e-14);
+  EXPECT_NEAR(zz, 0.0, 1e-14);
+  // density kept when only the length changes
+  l.cmd("spherocyl/set all length 0.01");
+  EXPECT_NEAR(l.atom()->rmass[0] / (2600.0 * SpherocylKernel::volume(0.01, 0.01)), 1.0, 1e-14);
+  EXPECT_NE(l.error_of("spherocyl/set all length -1").find("must be >= 0"), std::string::npos);
+  EXPECT_NE(l.error_of("spherocyl/set all color 1").find("Unknown spherocyl/set keyword"),
+            std::string::npos);
+}
+
+TEST(AtomStyle, CorePropertyAtomAndSetQuat)
+{
+  Lammps l;
+  const std::string f = temp_path("in.data");
+  write_file(f, DATA);
+  setup(l, f);
+  l.cmds({"set atom 1 quat 0 0 1 90", "compute p all property/atom quatw quatk length density",
+          "variable qw equal c_p[1][1]", "variable len equal c_p[1][3]",
+          "variable rho equal c_p[2][4]", "run 0"});
+  EXPECT_NEAR(l.variable("qw"), std::cos(M_PI / 4), 1e-14);
+  EXPECT_NEAR(l.variable("len"), 0.04, 1e-15);
+  EXPECT_NEAR(l.variable("rho"), 1000.0, 1e-10);
+}
+
+struct BadLine {
+  const char *line;
+  const char *message;
+};
+
+class AtomStyleBadInput : public ::testing::TestWithParam<BadLine> {};
+
+TEST_P(AtomStyleBadInput, GivesClearError)
+{
+  Lammps l;
+  const std::string f = temp_path("bad.data");
+  write_file(f, data_with_line(GetParam().line));
+  const std::string err =
+      l.error_of({"atom_style spherocyl", "read_data " + f});
+  EXPECT_NE(err.find(GetParam().message), std::string::npos) << "error was: " << err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    DataFile, AtomStyleBadInput,
+    ::testing::Values(BadLine{"1 1 0.02 -0.04 2600 0 0 0 1 0 0 0", "Invalid length -0.04"},
+                      BadLine{"1 1 0.0 0.04 2600 0 0 0 1 0 0 0", "Invalid diameter 0"},
+                      BadLine{"1 1 -0.02 0.04 2600 0 0 0 1 0 0 0", "Invalid diameter -0.02"},
+                      BadLine{"1 1 0.02 0.04 0 0 0 0 1 0 0 0", "Invalid density 0"},
+                      BadLine{"1 1 0.02 0.04 2600 0 0 0 0 0 0 0", "Invalid quaternion"},
+                      BadLine{"1 1 0.02 0.04 2600 0 0 0 1 0 0", "Incorrect format in Atoms"},
+                      BadLine{"1 1 0.02 abc 2600 0 0 0 1 0 0 0", "Expected floating point"}));
