@@ -73,13 +73,15 @@ def quat_to_axis(q):
 class Configuration:
     """Positions, axes, quaternions, velocities, angular velocities of one gas."""
 
-    def __init__(self, gas, temperature, seed=12345, jitter=0.2, max_sweeps=2000):
+    def __init__(self, gas, temperature, seed=12345, jitter=None, max_sweeps=2000):
         self.gas = gas
         self.temperature = temperature
         n, box = gas.n, gas.box
         nc = int(math.ceil(n ** (1.0 / 3.0) - 1e-9))
         a = box / nc
         reach = gas.l + 2.0 * gas.r
+        if jitter is None:    # as large as the lattice allows for the caps, at most 0.2 a
+            jitter = max(0.0, min(0.2, 0.45 * (1.0 - 2.0 * gas.r / a)))
         if a * (1.0 - 2.0 * jitter) <= 2.0 * gas.r:
             raise ValueError(f"lattice spacing {a:.4g} too small for spheres of diameter "
                              f"{2 * gas.r:.4g}; lower the packing fraction")
