@@ -65,7 +65,8 @@ def analyze(prefix, log_path, fit_fraction_max=None):
     res = {"prefix": prefix, "style": info.get("style"), "N": info["N"], "xi": xi, "en": en,
            "kn": info.get("kn"), "Ttr0": float(ttr[0]), "Trot0": float(trot[0]),
            "G_sph": gsph, "omega0": omega0, "t_end_run": float(t[-1]), "t_homogeneous": t_end,
-           "breakdown": brk, "collisions_per_particle": float(s["coll"][-1])}
+           "breakdown": brk, "collisions_per_particle": float(s["coll"][-1]),
+           "dt": info["dt"], "log": log_path}
     if en < 1.0:
         t0_e = kinetics.haff_t0_enskog(en, omega0)
         t0_tr, _, rms_tr = fits.fit_haff_t0(t[win], ttr[win], temp0=float(ttr[0]))

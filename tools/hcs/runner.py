@@ -1,0 +1,94 @@
+"""Running HCS cases with LAMMPS: one case, or the study grid (resumable: a case whose
+result.json exists is not run again)."""
+import os
+import subprocess
+import sys
+import time
+
+from . import analysis, datafile, params
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+INPUTS = {"rods": os.path.join(ROOT, "examples", "hcs", "in.hcs"),
+          "granular-spheres": os.path.join(ROOT, "examples", "spheres-vs-rods",
+                                           "in.granular-spheres")}
+
+
+class Case:
+    """kind: 'rods' (our styles; xi = 1 is the l = 0 sphere) or 'granular-spheres' (LAMMPS's
+    sphere styles). tcool: dissipative stage in Haff times t_0 of the same-volume sphere gas;
+    elastic: elastic stage in Enskog collisions per particle."""
+
+    def __init__(self, kind, n, xi, en, seed=1, vth=5.0, elastic=5.0, tcool=5.0, modes=16,
+                 damping="reduced", eta=params.ETA, nsnap=4, ndump=0, tag=""):
+        if kind not in INPUTS:
+            raise ValueError(f"unknown case kind {kind}")
+        self.kind, self.n, self.xi, self.en, self.seed = kind, n, xi, en, seed
+        self.vth, self.elastic, self.tcool, self.modes = vth, elastic, tcool, modes
+        self.damping, self.eta, self.nsnap, self.ndump, self.tag = damping, eta, nsnap, ndump, tag
+
+    @property
+    def name(self):
+        base = f"{self.kind}_xi{self.xi:g}_en{self.en:g}_N{self.n}_s{self.seed}"
+        if self.damping != "reduced":
+            base += f"_{self.damping}"
+        if abs(self.eta - params.ETA) > 1e-12:
+            base += f"_eta{self.eta:g}"
+        return base + (f"_{self.tag}" if self.tag else "")
+
+    def lammps_vars(self, data, prefix):
+        v = {"data": data, "en": self.en, "elastic": self.elastic, "tcool": self.tcool,
+             "modes": self.modes, "prefix": prefix, "nsnap": self.nsnap}
+        if self.kind == "rods":
+            v.update({"damping": self.damping, "ndump": self.ndump})
+        return v
+
+
+def run_case(case, lmp, root, np_=1, mpirun="/usr/bin/mpirun", force=False, quiet=False):
+    """Run (unless done) and analyse one case in root/case.name; returns the result dict."""
+    d = os.path.join(root, case.name)
+    res_path = os.path.join(d, "result.json")
+    if os.path.exists(res_path) and not force:
+        return analysis.load(res_path)
+    os.makedirs(d, exist_ok=True)
+    data = os.path.join(d, "data.start")
+    gas = params.Gas(case.n, case.xi, eta=case.eta)
+    conf = datafile.Configuration(gas, gas.mass * case.vth**2, seed=case.seed)
+    if case.kind == "rods":
+        conf.write_spherocyl(data)
+    else:
+        conf.write_sphere(data)
+    log = os.path.join(d, "log.lammps")
+    prefix = os.path.join(d, "hcs")
+    cmd = [lmp, "-in", INPUTS[case.kind], "-log", log, "-screen", "none"]
+    if np_ > 1:
+        cmd = [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(np_)] + cmd
+    for k, v in case.lammps_vars(data, prefix).items():
+        cmd += ["-var", k, str(v)]
+    t_start = time.time()
+    r = subprocess.run(cmd, cwd=d, capture_output=True, text=True)
+    wall = time.time() - t_start
+    if r.returncode != 0:
+        tail = open(log).read()[-2500:] if os.path.exists(log) else ""
+        raise RuntimeError(f"LAMMPS failed for {case.name} (rc {r.returncode}):\n{tail}\n"
+                           f"{r.stdout[-1500:]}\n{r.stderr[-1500:]}")
+    res = analysis.analyze(prefix, log)
+    res.update({"name": case.name, "kind": case.kind, "seed": case.seed, "vth": case.vth,
+                "wall_s": wall, "np": np_})
+    analysis.save(res, res_path)
+    if not quiet:
+        print(f"  {case.name}: {wall:.1f} s", flush=True)
+    return res
+
+
+def run_grid(cases, lmp, root, np_=1, mpirun="/usr/bin/mpirun", force=False):
+    """Run all cases (resumable), with a progress line per case; returns the results."""
+    results, t_all = [], time.time()
+    for k, case in enumerate(cases):
+        done = os.path.exists(os.path.join(root, case.name, "result.json")) and not force
+        print(f"[{k + 1}/{len(cases)}] {case.name}" + (" (done, skipped)" if done else " ..."),
+              flush=True)
+        results.append(run_case(case, lmp, root, np_, mpirun, force))
+        el = time.time() - t_all
+        print(f"      elapsed {el / 60:.1f} min", flush=True)
+    sys.stdout.flush()
+    return results
