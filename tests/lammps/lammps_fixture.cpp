@@ -123,6 +123,8 @@ std::string temp_path(const std::string &name)
 {
   const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
   std::string prefix = info ? std::string(info->test_suite_name()) + "_" + info->name() + "_" : "";
+  for (char &c : prefix)
+    if (c == '/') c = '_';    // parameterised test names contain slashes
   return prefix + name;
 }
 

@@ -184,12 +184,14 @@ TEST(AtomStyle, CorePropertyAtomAndSetQuat)
   const std::string f = temp_path("in.data");
   write_file(f, DATA);
   setup(l, f);
-  l.cmds({"set atom 1 quat 0 0 1 90", "compute p all property/atom quatw quatk length density",
-          "variable qw equal c_p[1][1]", "variable len equal c_p[1][3]",
-          "variable rho equal c_p[2][4]", "run 0"});
-  EXPECT_NEAR(l.variable("qw"), std::cos(M_PI / 4), 1e-14);
-  EXPECT_NEAR(l.variable("len"), 0.04, 1e-15);
-  EXPECT_NEAR(l.variable("rho"), 1000.0, 1e-10);
+  l.cmds({"set atom 1 quat 0 0 1 90", "compute p all property/atom quatw length density",
+          "compute s all reduce sum c_p[1] c_p[2]", "compute m all reduce min c_p[3]",
+          "variable lsum equal c_s[2]", "variable rhomin equal c_m", "run 0"});
+  const int i1 = l.index_of(1);
+  EXPECT_NEAR(l.atom()->quat[i1][0], std::cos(M_PI / 4), 1e-14);
+  EXPECT_NEAR(l.atom()->quat[i1][3], std::sin(M_PI / 4), 1e-14);
+  EXPECT_NEAR(l.variable("lsum"), 0.14, 1e-15);
+  EXPECT_NEAR(l.variable("rhomin"), 1000.0, 1e-10);
 }
 
 struct BadLine {
