@@ -57,3 +57,13 @@ foreach(_src ${_script_tests})
                    --mpirun ${MPIEXEC_EXECUTABLE} --workdir ${CMAKE_CURRENT_BINARY_DIR}/${_name})
   set_tests_properties(${_label}.${_name} PROPERTIES LABELS "${_label}" SKIP_RETURN_CODE 77)
 endforeach()
+
+# Configuring with PKG_KOKKOS=on and no Kokkos available must stop with a clear message.
+if(NOT PKG_KOKKOS)
+  add_test(NAME input.configure_kokkos_missing
+           COMMAND ${CMAKE_COMMAND} -S ${SPHEROCYL_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/kokkos_missing
+                   -D PKG_KOKKOS=on -D LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR}
+                   -D Kokkos_ROOT=${CMAKE_CURRENT_BINARY_DIR}/no-such-kokkos)
+  set_tests_properties(input.configure_kokkos_missing PROPERTIES LABELS input
+    PASS_REGULAR_EXPRESSION "PKG_KOKKOS=on, but .* no installed.*Pass -D[ \n]+Kokkos_ROOT=")
+endif()
