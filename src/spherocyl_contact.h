@@ -1,0 +1,231 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPHEROCYL package for LAMMPS: soft spherocylinders.
+------------------------------------------------------------------------- */
+
+// Contact of two spherocylinders, host and device code: overlap, normal, contact point, the
+// linear spring-dashpot normal force, an optional tangential spring with Coulomb limit,
+// torques on both rods, damping from restitution, effective mass and collision time.
+//
+// Conventions: n is the unit normal from rod j to rod i, delta = r_i + r_j - d > 0 the overlap,
+// c the contact point midway between the two surfaces along n, and the lever arms are
+// a_i = c - x_i, a_j = c - x_j. The force F acts on i at c, -F on j at c, so linear and angular
+// momentum are conserved exactly.
+
+#ifndef LMP_SPHEROCYL_CONTACT_H
+#define LMP_SPHEROCYL_CONTACT_H
+
+#include "spherocyl_inertia.h"
+#include "spherocyl_segment.h"
+
+#include <cmath>
+
+namespace SpherocylKernel {
+
+struct ContactGeom {
+  double n[3];        // unit normal, from j to i
+  double delta;       // overlap r_i + r_j - d (> 0 in contact)
+  double dist;        // distance of the axis segments
+  double c[3];        // contact point
+  double arm_i[3];    // c - x_i
+  double arm_j[3];    // c - x_j
+};
+
+// Cheap rejection: the bounding spheres of the two rods do not overlap.
+SPHEROCYL_INLINE bool bounding_spheres_apart(const double dx[3], double ext_i, double ext_j)
+{
+  const double cut = ext_i + ext_j;
+  return dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2] >= cut * cut;
+}
+
+// Any unit vector perpendicular to unit a (for coincident axes).
+SPHEROCYL_INLINE void perpendicular_unit(const double a[3], double p[3])
+{
+  const double ax = fabs(a[0]), ay = fabs(a[1]), az = fabs(a[2]);
+  double e[3] = {0.0, 0.0, 0.0};
+  if (ax <= ay && ax <= az) e[0] = 1.0;
+  else if (ay <= az) e[1] = 1.0;
+  else e[2] = 1.0;
+  cross3(a, e, p);
+  const double inv = 1.0 / sqrt(dot3(p, p));
+  p[0] *= inv;
+  p[1] *= inv;
+  p[2] *= inv;
+}
+
+// Geometry of the contact of rods i and j (centres, unit axes, half cylinder lengths, cap
+// radii). Returns true and fills g if they overlap (d < r_i + r_j).
+SPHEROCYL_INLINE bool contact_geometry(const double xi[3], const double ai[3], double hi,
+                                       double ri, const double xj[3], const double aj[3],
+                                       double hj, double rj, ContactGeom &g)
+{
+  const double dx[3] = {xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]};
+  if (bounding_spheres_apart(dx, hi + ri, hj + rj)) return false;
+
+  double pi[3], pj[3], dp[3];
+  const double d2 = segment_closest_points(xi, ai, hi, xj, aj, hj, pi, pj, dp);
+  const double radsum = ri + rj;
+  if (d2 >= radsum * radsum) return false;
+
+  const double d = sqrt(d2);
+  if (d > 0.0) {
+    const double inv = 1.0 / d;
+    for (int k = 0; k < 3; k++) g.n[k] = dp[k] * inv;
+  } else {
+    // axes touch: normal perpendicular to both axes (or to one, if they are parallel,
+    // or towards j's centre for concentric spheres)
+    double c[3];
+    cross3(ai, aj, c);
+    const double c2 = dot3(c, c);
+    if (c2 > PARALLEL_SIN2) {
+      const double inv = 1.0 / sqrt(c2);
+      for (int k = 0; k < 3; k++) g.n[k] = c[k] * inv;
+    } else {
+      perpendicular_unit(ai, g.n);
+    }
+  }
+  g.dist = d;
+  g.delta = radsum - d;
+  // midway between the surface points p_i - r_i n and p_j + r_j n
+  for (int k = 0; k < 3; k++) {
+    g.c[k] = 0.5 * (pi[k] + pj[k]) + 0.5 * (rj - ri) * g.n[k];
+    g.arm_i[k] = g.c[k] - xi[k];
+    g.arm_j[k] = g.c[k] - xj[k];
+  }
+  return true;
+}
+
+// gamma / sqrt(k m): damping prefactor that gives restitution e for a linear spring-dashpot
+// m x'' + gamma x' + k x = 0, gamma = 2 sqrt(k m) (-ln e) / sqrt(pi^2 + ln^2 e). e = 1 gives 0.
+SPHEROCYL_INLINE double damping_prefactor(double e)
+{
+  if (e >= 1.0) return 0.0;
+  const double le = log(e);
+  return -2.0 * le / sqrt(PI * PI + le * le);
+}
+
+// Contact duration pi / omega of the unclipped oscillator, omega = sqrt(k/m - (gamma/2m)^2).
+SPHEROCYL_INLINE double collision_time(double k, double m, double e)
+{
+  const double le = (e >= 1.0) ? 0.0 : log(e);
+  return PI * sqrt(m / k) * sqrt(1.0 + le * le / (PI * PI));
+}
+
+// u . I^-1 u for an axisymmetric body with unit axis a and moments I_perp, I_par.
+SPHEROCYL_INLINE double inverse_inertia_quadratic(const double u[3], const double a[3],
+                                                  double iperp, double ipar)
+{
+  const double ua = dot3(u, a);
+  return dot3(u, u) / iperp + ua * ua * (1.0 / ipar - 1.0 / iperp);
+}
+
+// Effective mass along n at the contact: 1/m* = 1/m_i + 1/m_j + (a_i x n).I_i^-1 (a_i x n)
+// + (a_j x n).I_j^-1 (a_j x n). inertia_* = {I_perp, I_par}; 0 moments mean no rotation.
+SPHEROCYL_INLINE double effective_mass(const ContactGeom &g, double mi, const double axis_i[3],
+                                       const double inertia_i[2], double mj,
+                                       const double axis_j[3], const double inertia_j[2])
+{
+  double u[3], inv = 1.0 / mi + 1.0 / mj;
+  cross3(g.arm_i, g.n, u);
+  if (inertia_i[0] > 0.0 && inertia_i[1] > 0.0)
+    inv += inverse_inertia_quadratic(u, axis_i, inertia_i[0], inertia_i[1]);
+  cross3(g.arm_j, g.n, u);
+  if (inertia_j[0] > 0.0 && inertia_j[1] > 0.0)
+    inv += inverse_inertia_quadratic(u, axis_j, inertia_j[0], inertia_j[1]);
+  return 1.0 / inv;
+}
+
+// Velocity of i relative to j at the contact point: (v_i + w_i x a_i) - (v_j + w_j x a_j).
+SPHEROCYL_INLINE void contact_relative_velocity(const ContactGeom &g, const double vi[3],
+                                                const double wi[3], const double vj[3],
+                                                const double wj[3], double vr[3])
+{
+  double ti[3], tj[3];
+  cross3(wi, g.arm_i, ti);
+  cross3(wj, g.arm_j, tj);
+  for (int k = 0; k < 3; k++) vr[k] = (vi[k] + ti[k]) - (vj[k] + tj[k]);
+}
+
+struct ContactParams {
+  double kn;            // normal stiffness
+  double gamman;        // normal damping coefficient (force / velocity) for this contact
+  double kt;            // tangential stiffness (0: frictionless)
+  double gammat;        // tangential damping coefficient (force / velocity)
+  double mu;            // Coulomb friction coefficient
+  double dt;            // time step, for the tangential spring
+  int limit_damping;    // 1: clip the normal force at F_n >= 0
+  int update_history;   // 0 during setup (run 0): use, but do not advance the tangential spring
+};
+
+struct ContactForce {
+  double f[3];          // force on i (on j: -f)
+  double torque_i[3];
+  double torque_j[3];
+  double fnormal;       // signed normal force along n (> 0 repulsive)
+  double ftang;         // magnitude of the tangential force
+  double energy;        // 1/2 k_n delta^2 + 1/2 k_t |shear|^2
+};
+
+// Linear spring-dashpot force and torques of one contact.
+// F_n = k_n delta - gamma_n v_n along n, v_n = v_rel . n (< 0 approaching); optionally
+// clipped at 0. With k_t > 0 and shear != nullptr: shear (3 doubles, tangential spring
+// displacement of i relative to j) is rotated into the current tangent plane keeping its
+// length, advanced by v_t dt, and F_t = -k_t shear - gamma_t v_t is limited to mu max(F_n, 0);
+// when the limit applies the spring is reset to the length that gives the limited force.
+SPHEROCYL_INLINE void hooke_force(const ContactGeom &g, const double vi[3], const double wi[3],
+                                  const double vj[3], const double wj[3],
+                                  const ContactParams &p, double *shear, ContactForce &out)
+{
+  double vr[3];
+  contact_relative_velocity(g, vi, wi, vj, wj, vr);
+  const double vn = dot3(vr, g.n);
+
+  double fn = p.kn * g.delta - p.gamman * vn;
+  if (p.limit_damping && fn < 0.0) fn = 0.0;
+  out.fnormal = fn;
+  out.energy = 0.5 * p.kn * g.delta * g.delta;
+
+  double ft[3] = {0.0, 0.0, 0.0};
+  out.ftang = 0.0;
+  if (shear && p.kt > 0.0) {
+    const double vt[3] = {vr[0] - vn * g.n[0], vr[1] - vn * g.n[1], vr[2] - vn * g.n[2]};
+    // rotate the old spring into the tangent plane, keeping its length
+    const double len0 = sqrt(dot3(shear, shear));
+    const double sn = dot3(shear, g.n);
+    double s[3] = {shear[0] - sn * g.n[0], shear[1] - sn * g.n[1], shear[2] - sn * g.n[2]};
+    const double len1 = sqrt(dot3(s, s));
+    if (len1 > 0.0) {
+      const double scale = len0 / len1;
+      s[0] *= scale;
+      s[1] *= scale;
+      s[2] *= scale;
+    }
+    if (p.update_history)
+      for (int k = 0; k < 3; k++) s[k] += vt[k] * p.dt;
+    for (int k = 0; k < 3; k++) ft[k] = -p.kt * s[k] - p.gammat * vt[k];
+    const double ftmag = sqrt(dot3(ft, ft));
+    const double fmax = p.mu * (fn > 0.0 ? fn : 0.0);
+    if (ftmag > fmax) {
+      // slip: |F_t| = mu F_n; the spring holds the elastic part of the limited force
+      const double scale = ftmag > 0.0 ? fmax / ftmag : 0.0;
+      for (int k = 0; k < 3; k++) {
+        ft[k] *= scale;
+        s[k] = -(ft[k] + p.gammat * vt[k]) / p.kt;
+      }
+      out.ftang = fmax;
+    } else {
+      out.ftang = ftmag;
+    }
+    if (p.update_history)
+      for (int k = 0; k < 3; k++) shear[k] = s[k];
+    out.energy += 0.5 * p.kt * dot3(s, s);
+  }
+
+  for (int k = 0; k < 3; k++) out.f[k] = fn * g.n[k] + ft[k];
+  cross3(g.arm_i, out.f, out.torque_i);
+  double fj[3] = {-out.f[0], -out.f[1], -out.f[2]};
+  cross3(g.arm_j, fj, out.torque_j);
+}
+
+}    // namespace SpherocylKernel
+
+#endif
