@@ -103,6 +103,17 @@ SPHEROCYL_INLINE double damping_prefactor(double e)
   return -2.0 * le / sqrt(PI * PI + le * le);
 }
 
+// Damping coefficient gamma = prefactor sqrt(k m) for mass m (reduced or effective).
+SPHEROCYL_INLINE double normal_damping(double prefactor, double k, double m)
+{
+  return prefactor * sqrt(k * m);
+}
+
+SPHEROCYL_INLINE double reduced_mass(double mi, double mj)
+{
+  return mi * mj / (mi + mj);
+}
+
 // Contact duration pi / omega of the unclipped oscillator, omega = sqrt(k/m - (gamma/2m)^2).
 SPHEROCYL_INLINE double collision_time(double k, double m, double e)
 {
