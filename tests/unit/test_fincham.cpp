@@ -1,0 +1,314 @@
+// Fincham leap-frog rotation kernel (src/spherocyl_fincham.h) against the exact torque-free
+// symmetric top, constant torque about a principal axis, and its order of convergence.
+#include "spherocyl_fincham.h"
+#include "spherocyl_math.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace SpherocylKernel;
+
+namespace {
+
+void quat_mult(const double a[4], const double b[4], double c[4])
+{
+  c[0] = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
+  c[1] = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
+  c[2] = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
+  c[3] = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
+}
+
+void quat_axis_angle(const double axis[3], double angle, double q[4])
+{
+  const double n = std::sqrt(dot3(axis, axis));
+  q[0] = std::cos(0.5 * angle);
+  for (int k = 0; k < 3; k++) q[k + 1] = std::sin(0.5 * angle) * axis[k] / n;
+}
+
+// Free symmetric top I = {Ip, Ip, Ia}: R(t) = Rot(L, |L| t / Ip) R0 Rot(z, phidot t) with
+// phidot = (Ip - Ia) / Ip * w_z (body spin constant); w_b(t) = R(t)^T L / Ip + phidot z.
+struct FreeTop {
+  double inertia[3];
+  double q0[4];
+  double w0[3];    // body frame at t = 0
+  double L[3];     // space frame, constant
+
+  FreeTop(double ip, double ia, const double q[4], const double w[3])
+  {
+    inertia[0] = inertia[1] = ip;
+    inertia[2] = ia;
+    for (int k = 0; k < 4; k++) q0[k] = q[k];
+    quat_normalize(q0);
+    for (int k = 0; k < 3; k++) w0[k] = w[k];
+    double R[3][3], Lb[3] = {ip * w[0], ip * w[1], ia * w[2]};
+    quat_to_mat(q0, R);
+    body_to_space(R, Lb, L);
+  }
+  double phidot() const { return (inertia[0] - inertia[2]) / inertia[0] * w0[2]; }
+  double precession_rate() const { return std::sqrt(dot3(L, L)) / inertia[0]; }
+
+  void quat(double t, double q[4]) const
+  {
+    double qL[4], qz[4], tmp[4];
+    const double z[3] = {0.0, 0.0, 1.0};
+    quat_axis_angle(L, precession_rate() * t, qL);
+    quat_axis_angle(z, phidot() * t, qz);
+    quat_mult(qL, q0, tmp);
+    quat_mult(tmp, qz, q);
+  }
+  void omega_body(double t, double w[3]) const
+  {
+    double q[4], R[3][3], Lb[3];
+    quat(t, q);
+    quat_to_mat(q, R);
+    space_to_body(R, L, Lb);
+    for (int k = 0; k < 3; k++) w[k] = Lb[k] / inertia[0];
+    w[2] += phidot();
+  }
+  double energy(const double w[3]) const
+  {
+    return 0.5 * (inertia[0] * w[0] * w[0] + inertia[1] * w[1] * w[1] + inertia[2] * w[2] * w[2]);
+  }
+};
+
+double rotation_error(const double qa[4], const double qb[4])
+{
+  double Ra[3][3], Rb[3][3], e = 0.0;
+  quat_to_mat(qa, Ra);
+  quat_to_mat(qb, Rb);
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) e += (Ra[i][j] - Rb[i][j]) * (Ra[i][j] - Rb[i][j]);
+  return std::sqrt(e);
+}
+
+using StepFn = void (*)(const double *, const double *, const double *, const double *, double,
+                        double *, double *, double *);
+
+// Integrates the free top to time T from the full-step w(0) as the fix does (fincham_start),
+// returns the orientation error at T and the body angular velocity error at the last full step.
+void run_free_top(const FreeTop &top, double T, int nsteps, StepFn step, double &err_q,
+                  double &err_w)
+{
+  const double dt = T / nsteps, zero[3] = {0.0, 0.0, 0.0};
+  double q[4], wh[3], wf[3];
+  for (int k = 0; k < 4; k++) q[k] = top.q0[k];
+  fincham_start(top.w0, top.inertia, zero, dt, wh);
+  for (int n = 0; n < nsteps; n++) step(wh, q, top.inertia, zero, dt, wh, q, wf);
+  fincham_half_kick(wh, top.inertia, zero, dt, wf);    // w(T), as the fix's final_integrate
+  double qe[4], we[3];
+  top.quat(T, qe);
+  top.omega_body(T, we);
+  err_q = rotation_error(q, qe);
+  err_w = std::sqrt((wf[0] - we[0]) * (wf[0] - we[0]) + (wf[1] - we[1]) * (wf[1] - we[1]) +
+                    (wf[2] - we[2]) * (wf[2] - we[2]));
+}
+
+const double Q0[4] = {0.8, 0.3, -0.4, 0.33};
+const double W0[3] = {1.0, 0.5, 2.0};
+// xi = 3 rod moments (PHYSICS.md), scaled: the ratio Ia / Ip = 0.178 sets the precession
+const double IP = 5.740083, IA = 1.024052;
+
+}    // namespace
+
+TEST(FinchamKernel, QuatDerivativeIsHalfQTimesOmega)
+{
+  double q[4] = {0.8, 0.3, -0.4, 0.33}, w[3] = {0.7, -1.1, 0.4}, qd[4], pw[4] = {0, 0, 0, 0};
+  quat_normalize(q);
+  for (int k = 0; k < 3; k++) pw[k + 1] = w[k];
+  quat_derivative(q, w, qd);
+  double ref[4];
+  quat_mult(q, pw, ref);
+  for (int k = 0; k < 4; k++) EXPECT_NEAR(qd[k], 0.5 * ref[k], 1e-15);
+  // body-frame w: dR/dt = R [w]x, so the derivative keeps |q| and d/dt(R e) = R (w x e)
+  EXPECT_NEAR(q[0] * qd[0] + q[1] * qd[1] + q[2] * qd[2] + q[3] * qd[3], 0.0, 1e-15);
+}
+
+TEST(FinchamKernel, StartInvertsHalfKick)
+{
+  const double inertia[3] = {2.0, 3.0, 0.5}, torque[3] = {0.3, -0.2, 0.7}, wf[3] = {1.5, -2.0, 4.0};
+  double wh[3], back[3];
+  fincham_start(wf, inertia, torque, 0.01, wh);
+  fincham_half_kick(wh, inertia, torque, 0.01, back);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(back[k], wf[k], 1e-14);
+  for (int k = 0; k < 3; k++) EXPECT_GT(std::fabs(wh[k] - wf[k]), 1e-4);    // it did move
+}
+
+TEST(FinchamKernel, OutputsMayAliasInputs)
+{
+  const double inertia[3] = {2.0, 3.0, 0.5}, torque[3] = {0.3, -0.2, 0.7};
+  double q[4] = {0.8, 0.3, -0.4, 0.33}, wh[3] = {1.5, -2.0, 4.0}, q2[4], wh2[3], wf[3], wf2[3];
+  quat_normalize(q);
+  fincham_step(wh, q, inertia, torque, 0.01, wh2, q2, wf);
+  fincham_step(wh, q, inertia, torque, 0.01, wh, q, wf2);
+  for (int k = 0; k < 3; k++) EXPECT_EQ(wh[k], wh2[k]);
+  for (int k = 0; k < 4; k++) EXPECT_EQ(q[k], q2[k]);
+  for (int k = 0; k < 3; k++) EXPECT_EQ(wf[k], wf2[k]);
+  EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-15);
+}
+
+// The axis precesses about L at |L| / I_perp; the error falls 4x when dt halves.
+TEST(FinchamOrder, TorqueFreeTopIsSecondOrder)
+{
+  FreeTop top(IP, IA, Q0, W0);
+  const double T = 10.0;
+  double eq[3], ew[3];
+  for (int r = 0; r < 3; r++) run_free_top(top, T, 1000 << r, fincham_step, eq[r], ew[r]);
+  for (int r = 0; r < 2; r++) {
+    const double oq = std::log2(eq[r] / eq[r + 1]), ow = std::log2(ew[r] / ew[r + 1]);
+    std::printf("dt %g -> %g: orientation error %.3e -> %.3e (order %.3f), "
+                "w error %.3e -> %.3e (order %.3f)\n", T / (1000 << r), T / (2000 << r), eq[r],
+                eq[r + 1], oq, ew[r], ew[r + 1], ow);
+    EXPECT_NEAR(oq, 2.0, 0.1) << "dt = " << T / (1000 << r) << " eq " << eq[r] << " " << eq[r + 1];
+    EXPECT_NEAR(ow, 2.0, 0.1) << "dt = " << T / (1000 << r) << " ew " << ew[r] << " " << ew[r + 1];
+  }
+  EXPECT_LT(eq[2], 1e-4);
+}
+
+// The same top with the paper's Eqs. 13-15 as printed: error only halves, first order.
+TEST(FinchamOrder, PrintedVariantIsFirstOrder)
+{
+  FreeTop top(IP, IA, Q0, W0);
+  const double T = 10.0;
+  double eq[3], ew[3];
+  for (int r = 0; r < 3; r++)
+    run_free_top(top, T, 1000 << r, fincham_step_as_printed, eq[r], ew[r]);
+  for (int r = 0; r < 2; r++) {
+    std::printf("as printed, dt %g -> %g: order %.3f (orientation), %.3f (w)\n", T / (1000 << r),
+                T / (2000 << r), std::log2(eq[r] / eq[r + 1]), std::log2(ew[r] / ew[r + 1]));
+    EXPECT_NEAR(std::log2(eq[r] / eq[r + 1]), 1.0, 0.15);
+    EXPECT_NEAR(std::log2(ew[r] / ew[r + 1]), 1.0, 0.15);
+  }
+}
+
+// Precession of the rod axis about L: the angle of the axis component normal to L advances at
+// |L| / I_perp (the body-frame spin only turns the body about its own axis).
+TEST(FinchamTop, AxisPrecessesAtLOverIperp)
+{
+  FreeTop top(IP, IA, Q0, W0);
+  const double dt = 1e-3, zero[3] = {0.0, 0.0, 0.0};
+  const int nsteps = 5000;
+  double q[4], wh[3], wf[3], Lhat[3];
+  for (int k = 0; k < 3; k++) Lhat[k] = top.L[k] / std::sqrt(dot3(top.L, top.L));
+  for (int k = 0; k < 4; k++) q[k] = top.q0[k];
+  fincham_start(top.w0, top.inertia, zero, dt, wh);
+  auto normal_part = [&](const double qq[4], double p[3]) {
+    double a[3];
+    quat_to_axis(qq, a);
+    const double c = dot3(a, Lhat);
+    for (int k = 0; k < 3; k++) p[k] = a[k] - c * Lhat[k];
+  };
+  double p_prev[3], angle = 0.0, cone0 = 0.0, a0[3];
+  quat_to_axis(q, a0);
+  cone0 = dot3(a0, Lhat);
+  normal_part(q, p_prev);
+  double max_cone_dev = 0.0;
+  for (int n = 0; n < nsteps; n++) {
+    fincham_step(wh, q, top.inertia, zero, dt, wh, q, wf);
+    double p[3], c[3], a[3];
+    normal_part(q, p);
+    cross3(p_prev, p, c);
+    angle += std::atan2(dot3(c, Lhat), dot3(p_prev, p));
+    for (int k = 0; k < 3; k++) p_prev[k] = p[k];
+    quat_to_axis(q, a);
+    max_cone_dev = std::fmax(max_cone_dev, std::fabs(dot3(a, Lhat) - cone0));
+  }
+  const double rate = angle / (nsteps * dt);
+  EXPECT_NEAR(rate / top.precession_rate(), 1.0, 1e-6);
+  EXPECT_LT(max_cone_dev, 1e-6);    // the axis stays on its cone about L
+}
+
+// Body-frame spin of a symmetric top is constant (bit for bit: its Euler rhs is exactly 0),
+// |L| and the kinetic energy stay bounded over a long run. The explicit midpoint kick rotates
+// the transverse w by a factor of modulus 1 + (dt Omega)^4 / 8 per step (Omega = body precession
+// rate), so their relative drift over n steps is about n (dt Omega)^4 / 4 at most.
+TEST(FinchamTop, LongRunSpinConstantEnergyAndMomentumBounded)
+{
+  FreeTop top(IP, IA, Q0, W0);
+  const double dt = 1e-3, zero[3] = {0.0, 0.0, 0.0};
+  const int nsteps = 1000000;
+  const double Omega = std::fabs(top.phidot()), x = dt * Omega;
+  double q[4], wh[3], wf[3];
+  for (int k = 0; k < 4; k++) q[k] = top.q0[k];
+  fincham_start(top.w0, top.inertia, zero, dt, wh);
+  const double wz = wh[2], E0 = top.energy(top.w0), L0 = std::sqrt(dot3(top.L, top.L));
+  double max_dE = 0.0, max_dL = 0.0, max_dir = 0.0;
+  for (int n = 0; n < nsteps; n++) {
+    fincham_step(wh, q, top.inertia, zero, dt, wh, q, wf);
+    ASSERT_EQ(wh[2], wz);
+    if (n % 1000 == 0) {
+      fincham_half_kick(wh, top.inertia, zero, dt, wf);    // w at the time of q
+      double R[3][3], Lb[3], Ls[3];
+      for (int k = 0; k < 3; k++) Lb[k] = top.inertia[k] * wf[k];
+      quat_to_mat(q, R);
+      body_to_space(R, Lb, Ls);
+      max_dE = std::fmax(max_dE, std::fabs(top.energy(wf) / E0 - 1.0));
+      max_dL = std::fmax(max_dL, std::fabs(std::sqrt(dot3(Ls, Ls)) / L0 - 1.0));
+      double c[3];
+      cross3(Ls, top.L, c);
+      max_dir = std::fmax(max_dir, std::sqrt(dot3(c, c)) / (L0 * L0));
+    }
+  }
+  const double bound = nsteps * x * x * x * x / 4.0 + 1e-7;    // + the O(dt^2) oscillation
+  std::printf("dt Omega = %g, n = %d: max |dE/E| = %.3g, max |d|L|/|L|| = %.3g, "
+              "max angle(L, L0) = %.3g, bound n x^4/4 = %.3g\n",
+              x, nsteps, max_dE, max_dL, max_dir, nsteps * x * x * x * x / 4.0);
+  EXPECT_LT(max_dE, bound);
+  EXPECT_LT(max_dL, bound);
+  EXPECT_LT(max_dir, 1e-5);    // L keeps its direction in space (an O(dt^2) error, no drift)
+}
+
+// Constant torque along a principal axis with w along that axis: w grows linearly, exactly
+// (the gyroscopic term vanishes and leap-frog integrates constant acceleration exactly).
+TEST(FinchamTorque, ConstantTorqueAboutPrincipalAxisGivesLinearSpin)
+{
+  const double inertia[3] = {IP, IP, IA}, dt = 1e-3, M = 0.37;
+  for (int axis = 0; axis < 3; axis++) {
+    double q[4] = {1.0, 0.0, 0.0, 0.0}, w0[3] = {0.0, 0.0, 0.0}, wh[3], wf[3];
+    w0[axis] = 0.5;
+    // space-frame torque along the body axis; the body turns about it, so it stays there
+    double Ts[3] = {0.0, 0.0, 0.0};
+    Ts[axis] = M;
+    double R[3][3], tb[3];
+    quat_to_mat(q, R);
+    space_to_body(R, Ts, tb);
+    fincham_start(w0, inertia, tb, dt, wh);
+    const int nsteps = 4000;
+    for (int n = 0; n < nsteps; n++) {
+      quat_to_mat(q, R);
+      space_to_body(R, Ts, tb);
+      fincham_step(wh, q, inertia, tb, dt, wh, q, wf);
+      const double t = n * dt;
+      EXPECT_NEAR(wf[axis], 0.5 + M / inertia[axis] * t, 1e-12 * (1.0 + M / inertia[axis] * t));
+    }
+    quat_to_mat(q, R);
+    space_to_body(R, Ts, tb);
+    fincham_half_kick(wh, inertia, tb, dt, wf);
+    const double T = nsteps * dt, wexp = 0.5 + M / inertia[axis] * T;
+    EXPECT_NEAR(wf[axis], wexp, 1e-12 * wexp);
+    for (int k = 0; k < 3; k++)
+      if (k != axis) EXPECT_NEAR(wf[k], 0.0, 1e-12);
+    // rotation angle 0.5 T + M T^2 / (2 I) about the axis (second-order accurate only)
+    const double angle = 0.5 * T + 0.5 * M / inertia[axis] * T * T;
+    EXPECT_NEAR(2.0 * std::atan2(q[axis + 1], q[0]), angle, 1e-5);
+  }
+}
+
+// A sphere (all moments equal) without torque keeps its space-frame w.
+TEST(FinchamSphere, FreeSphereKeepsOmega)
+{
+  const double inertia[3] = {0.4, 0.4, 0.4}, zero[3] = {0.0, 0.0, 0.0};
+  double q[4] = {0.8, 0.3, -0.4, 0.33}, ws[3] = {3.0, -1.0, 2.0}, R[3][3], wb[3], wh[3], wf[3];
+  quat_normalize(q);
+  quat_to_mat(q, R);
+  space_to_body(R, ws, wb);
+  fincham_start(wb, inertia, zero, 0.01, wh);
+  for (int k = 0; k < 3; k++) EXPECT_EQ(wh[k], wb[k]);
+  for (int n = 0; n < 10000; n++) fincham_step(wh, q, inertia, zero, 0.01, wh, q, wf);
+  for (int k = 0; k < 3; k++) EXPECT_EQ(wh[k], wb[k]);
+  quat_to_mat(q, R);
+  double ws2[3];
+  body_to_space(R, wh, ws2);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(ws2[k], ws[k], 1e-12);
+}
