@@ -6,6 +6,11 @@
 #include "modify.h"
 #include "compute.h"
 #include "variable.h"
+#include "error.h"
+#include "fix.h"
+#include "utils.h"
+#include "spherocyl_math.h"
+#include <cstring>
 
 #include <mpi.h>
 
@@ -117,6 +122,56 @@ std::map<int, AtomState> snapshot(Lammps &l)
     out[a->tag[i]] = s;
   }
   return out;
+}
+
+namespace {
+
+class FixTestTorque : public Fix {
+ public:
+  FixTestTorque(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+  {
+    if (narg == 7 && strcmp(arg[3], "const") == 0) {
+      align = false;
+      for (int k = 0; k < 3; k++) t[k] = utils::numeric(FLERR, arg[4 + k], false, lmp);
+    } else if (narg == 5 && strcmp(arg[3], "align") == 0) {
+      align = true;
+      kappa = utils::numeric(FLERR, arg[4], false, lmp);
+    } else
+      error->all(FLERR, "Illegal fix test/torque command");
+  }
+  int setmask() override { return FixConst::POST_FORCE; }
+  void setup(int vflag) override { post_force(vflag); }
+  void post_force(int) override
+  {
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!(atom->mask[i] & groupbit)) continue;
+      double tq[3] = {t[0], t[1], t[2]};
+      if (align) {
+        double a[3];
+        const double z[3] = {0.0, 0.0, 1.0};
+        SpherocylKernel::quat_to_axis(atom->quat[i], a);
+        SpherocylKernel::cross3(a, z, tq);
+        for (int k = 0; k < 3; k++) tq[k] *= kappa;
+      }
+      for (int k = 0; k < 3; k++) atom->torque[i][k] += tq[k];
+    }
+  }
+
+ private:
+  bool align = false;
+  double t[3] = {0.0, 0.0, 0.0}, kappa = 0.0;
+};
+
+Fix *create_test_torque(LAMMPS *lmp, int narg, char **arg)
+{
+  return new FixTestTorque(lmp, narg, arg);
+}
+
+}    // namespace
+
+void register_test_torque(Lammps &l)
+{
+  (*l.lmp()->modify->fix_map)["test/torque"] = &create_test_torque;
 }
 
 std::string temp_path(const std::string &name)

@@ -51,6 +51,11 @@ struct AtomState {
 };
 std::map<int, AtomState> snapshot(Lammps &l);
 
+// Registers the test-only fix style "test/torque" in this instance. It adds a per-atom torque
+// in post_force (and at setup): "fix ID group test/torque const Tx Ty Tz" (space frame) or
+// "fix ID group test/torque align kappa" (kappa a x z, turns each rod axis a towards z).
+void register_test_torque(Lammps &l);
+
 // Temporary file path in the test's working directory.
 std::string temp_path(const std::string &name);
 // Writes text to a file.

@@ -1,0 +1,325 @@
+// ctest-label: physics
+// fix nve/fincham inside LAMMPS: free symmetric top against the exact solution (second order),
+// constant torque about a principal axis (exact linear spin), spheres against fix nve/sphere,
+// full-step omega between steps, timestep changes, reset_timestep, run start/stop, errors.
+#include "lammps_fixture.h"
+
+#include "fix.h"
+#include "modify.h"
+#include "spherocyl_inertia.h"
+#include "spherocyl_math.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using namespace SpherocylTest;
+using namespace SpherocylKernel;
+
+namespace {
+
+void quat_mult(const double a[4], const double b[4], double c[4])
+{
+  c[0] = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
+  c[1] = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
+  c[2] = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
+  c[3] = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
+}
+
+void quat_axis_angle(const double axis[3], double angle, double q[4])
+{
+  const double n = std::sqrt(dot3(axis, axis));
+  q[0] = std::cos(0.5 * angle);
+  for (int k = 0; k < 3; k++) q[k + 1] = std::sin(0.5 * angle) * axis[k] / n;
+}
+
+// Rod of the paper's xi = 3 shape (diameter 2 cm, cylinder 4 cm), density 2600, in SI units.
+constexpr double DIAM = 0.02, LEN = 0.04, RHO = 2600.0;
+const double Q0[4] = {0.8, 0.3, -0.4, 0.33};
+const double WS0[3] = {10.0, -5.0, 20.0};    // space-frame omega at t = 0, rad/s
+
+void one_rod(Lammps &l, double dt)
+{
+  l.cmds({"units si", "atom_style spherocyl", "atom_modify map array",
+          "region b block -1 1 -1 1 -1 1", "create_box 1 b", "create_atoms 1 single 0 0 0",
+          "spherocyl/set all diameter 0.02 length 0.04 density 2600 quat 0.8 0.3 -0.4 0.33",
+          "set atom 1 omega 10 -5 20", "fix integ all nve/fincham",
+          "timestep " + std::to_string(dt)});
+}
+
+// exact free symmetric top: R(t) = Rot(L, |L| t / Ip) R0 Rot(z, phidot t)
+struct ExactTop {
+  double I[3], q0[4], L[3], phidot;
+  ExactTop()
+  {
+    const double m = RHO * volume(0.5 * DIAM, LEN);
+    principal_inertia(m, 0.5 * DIAM, LEN, I);
+    for (int k = 0; k < 4; k++) q0[k] = Q0[k];
+    quat_normalize(q0);
+    double R[3][3], wb[3], Lb[3];
+    quat_to_mat(q0, R);
+    space_to_body(R, WS0, wb);
+    for (int k = 0; k < 3; k++) Lb[k] = I[k] * wb[k];
+    body_to_space(R, Lb, L);
+    phidot = (I[0] - I[2]) / I[0] * wb[2];
+  }
+  void quat(double t, double q[4]) const
+  {
+    double qL[4], qz[4], tmp[4];
+    const double z[3] = {0.0, 0.0, 1.0};
+    quat_axis_angle(L, std::sqrt(dot3(L, L)) / I[0] * t, qL);
+    quat_axis_angle(z, phidot * t, qz);
+    quat_mult(qL, q0, tmp);
+    quat_mult(tmp, qz, q);
+  }
+  void omega(double t, double w[3]) const    // space frame: L / Ip + phidot a
+  {
+    double q[4], a[3];
+    quat(t, q);
+    quat_to_axis(q, a);
+    for (int k = 0; k < 3; k++) w[k] = L[k] / I[0] + phidot * a[k];
+  }
+};
+
+double rot_error(const double *qa, const double *qb)
+{
+  double Ra[3][3], Rb[3][3], e = 0.0;
+  quat_to_mat(qa, Ra);
+  quat_to_mat(qb, Rb);
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) e += (Ra[i][j] - Rb[i][j]) * (Ra[i][j] - Rb[i][j]);
+  return std::sqrt(e);
+}
+
+double vec_error(const double *a, const double *b)
+{
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+double **fix_array(Lammps &l, const std::string &id)
+{
+  auto *f = l.lmp()->modify->get_fix_by_id(id);
+  return f ? f->array_atom : nullptr;
+}
+
+}    // namespace
+
+TEST(FixNveFincham, RefusesOtherAtomStyles)
+{
+  Lammps l;
+  l.cmds({"atom_style sphere", "region b block 0 1 0 1 0 1", "create_box 1 b"});
+  const std::string err = l.error_of("fix 1 all nve/fincham");
+  EXPECT_NE(err.find("Fix nve/fincham requires atom style spherocyl"), std::string::npos) << err;
+  EXPECT_NE(err.find("sphere"), std::string::npos) << err;
+}
+
+TEST(FixNveFincham, RefusesArguments)
+{
+  Lammps l;
+  l.cmds({"atom_style spherocyl", "region b block 0 1 0 1 0 1", "create_box 1 b"});
+  EXPECT_NE(l.error_of("fix 1 all nve/fincham 1.0").find("takes no arguments"), std::string::npos);
+}
+
+// The rod axis precesses about L at |L| / I_perp; error falls 4x when dt halves.
+TEST(FixNveFincham, FreeTopIsSecondOrder)
+{
+  ExactTop top;
+  const double T = 1.0;
+  double eq[3], ew[3];
+  for (int r = 0; r < 3; r++) {
+    const int n = 1000 << r;
+    Lammps l;
+    one_rod(l, T / n);
+    l.cmd("run " + std::to_string(n));
+    const int i = l.index_of(1);
+    double qe[4], we[3];
+    top.quat(T, qe);
+    top.omega(T, we);
+    eq[r] = rot_error(l.atom()->quat[i], qe);
+    ew[r] = vec_error(l.atom()->omega[i], we) / std::sqrt(dot3(we, we));
+  }
+  for (int r = 0; r < 2; r++) {
+    std::printf("dt %g: orientation error %.3e, omega error %.3e; orders %.3f %.3f\n",
+                T / (1000 << r), eq[r], ew[r], std::log2(eq[r] / eq[r + 1]),
+                std::log2(ew[r] / ew[r + 1]));
+    EXPECT_NEAR(std::log2(eq[r] / eq[r + 1]), 2.0, 0.1);
+    EXPECT_NEAR(std::log2(ew[r] / ew[r + 1]), 2.0, 0.1);
+  }
+  EXPECT_LT(eq[0], 1e-3);
+}
+
+// Between steps atom->omega is the full-step value: R(q) w_body with w_body = f_ID[1-3]; the
+// axial body spin f_ID[3] stays constant; rotational energy and |L| stay put.
+TEST(FixNveFincham, FullStepOmegaBetweenStepsAndConstantAxialSpin)
+{
+  Lammps l;
+  one_rod(l, 1e-4);
+  l.cmds({"compute erot all erotate/spherocyl", "thermo_style custom step c_erot", "run 0"});
+  const int i = l.index_of(1);
+  double **st = fix_array(l, "integ");
+  ASSERT_NE(st, nullptr);
+  const double spin0 = st[i][2], e0 = l.compute_scalar("erot");
+  double R[3][3], w[3];
+  quat_to_mat(l.atom()->quat[i], R);
+  body_to_space(R, st[i], w);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(w[k], WS0[k], 1e-12);
+  for (int chunk = 0; chunk < 5; chunk++) {
+    l.cmd("run 777");
+    quat_to_mat(l.atom()->quat[i], R);
+    body_to_space(R, st[i], w);
+    for (int k = 0; k < 3; k++) EXPECT_EQ(w[k], l.atom()->omega[i][k]);
+    EXPECT_EQ(st[i][2], spin0);
+    EXPECT_NEAR(l.compute_scalar("erot") / e0, 1.0, 1e-7);
+  }
+}
+
+// Constant torque along a principal axis, omega along it: linear spin, exact.
+TEST(FixNveFincham, ConstantTorqueAboutPrincipalAxisIsExact)
+{
+  const double m = RHO * volume(0.5 * DIAM, LEN);
+  double I[3];
+  principal_inertia(m, 0.5 * DIAM, LEN, I);
+  const double M = 1e-5, w0 = 3.0, dt = 1e-4;
+  // rod axis along z (quat 1 0 0 0): torque about z is the spin axis, about x a tumbling axis
+  for (int axis : {2, 0}) {
+    Lammps l;
+    register_test_torque(l);
+    std::string t[3] = {"0", "0", "0"}, w[3] = {"0", "0", "0"};
+    t[axis] = std::to_string(M);
+    w[axis] = std::to_string(w0);
+    l.cmds({"units si", "atom_style spherocyl", "atom_modify map array",
+            "region b block -1 1 -1 1 -1 1", "create_box 1 b", "create_atoms 1 single 0 0 0",
+            "spherocyl/set all diameter 0.02 length 0.04 density 2600 quat 1 0 0 0",
+            "set atom 1 omega " + w[0] + " " + w[1] + " " + w[2],
+            "fix integ all nve/fincham", "fix tq all test/torque const " + t[0] + " " + t[1] +
+            " " + t[2], "timestep " + std::to_string(dt)});
+    for (int chunk = 1; chunk <= 4; chunk++) {
+      l.cmd("run 500");
+      const double time = chunk * 500 * dt, expect = w0 + M / I[axis] * time;
+      const int i = l.index_of(1);
+      EXPECT_NEAR(l.atom()->omega[i][axis], expect, 1e-12 * expect) << "axis " << axis;
+      for (int k = 0; k < 3; k++)
+        if (k != axis) EXPECT_NEAR(l.atom()->omega[i][k], 0.0, 1e-12 * expect);
+    }
+  }
+}
+
+// Spheres (length 0): translation bit-identical to fix nve/sphere; omega unchanged without
+// torque.
+TEST(FixNveFincham, SpheresMatchNveSphere)
+{
+  auto build = [](Lammps &l, const std::string &style, const std::string &fix) {
+    l.cmds({"units lj", "atom_style " + style, "atom_modify map array sort 0 0",
+            "lattice sc 1.0", "region b block 0 4 0 4 0 4", "create_box 1 b",
+            "create_atoms 1 box", "set group all diameter 1.0", "set group all mass 0.7",
+            "velocity all create 1.0 4711 loop geom", "set group all omega 0.3 -0.2 0.5",
+            "pair_style soft 1.0", "pair_coeff * * 30.0", "fix integ all " + fix,
+            "timestep 0.005"});
+    if (style == "spherocyl") l.cmd("spherocyl/set all quat/random 77");
+    l.cmd("run 400");
+  };
+  Lammps a, b;
+  build(a, "sphere", "nve/sphere");
+  build(b, "spherocyl", "nve/fincham");
+  auto sa = snapshot(a), sb = snapshot(b);
+  ASSERT_EQ(sa.size(), 64u);
+  double maxdx = 0.0;
+  for (auto &[tag, s] : sa) {
+    const auto &t = sb.at(tag);
+    for (int k = 0; k < 3; k++) {
+      EXPECT_EQ(s.x[k], t.x[k]) << tag;
+      EXPECT_EQ(s.v[k], t.v[k]) << tag;
+      EXPECT_NEAR(s.omega[k], t.omega[k], 1e-13) << tag;
+      maxdx = std::fmax(maxdx, std::fabs(s.x[k] - (std::floor(s.x[k]))));
+    }
+  }
+  EXPECT_GT(maxdx, 0.01);    // atoms moved
+}
+
+// After "timestep" the stored half-step state is converted: the run continues at second order
+// (its error stays below that of a run with the larger step only), omega is unchanged at once.
+TEST(FixNveFincham, TimestepChangeKeepsAccuracy)
+{
+  ExactTop top;
+  const double T = 1.0, dt = 1e-3;
+  double err_pure, err_mixed, err_fine;
+  {
+    Lammps l;
+    one_rod(l, dt);
+    l.cmd("run 1000");
+    double qe[4];
+    top.quat(T, qe);
+    err_pure = rot_error(l.atom()->quat[l.index_of(1)], qe);
+  }
+  {
+    Lammps l;
+    one_rod(l, dt);
+    l.cmd("run 500");
+    const int i = l.index_of(1);
+    const double w[3] = {l.atom()->omega[i][0], l.atom()->omega[i][1], l.atom()->omega[i][2]};
+    l.cmds({"timestep " + std::to_string(dt / 2), "run 0"});
+    for (int k = 0; k < 3; k++) EXPECT_EQ(l.atom()->omega[i][k], w[k]);
+    l.cmd("run 1000");
+    double qe[4];
+    top.quat(T, qe);
+    err_mixed = rot_error(l.atom()->quat[l.index_of(1)], qe);
+  }
+  {
+    Lammps l;
+    one_rod(l, dt / 2);
+    l.cmd("run 2000");
+    double qe[4];
+    top.quat(T, qe);
+    err_fine = rot_error(l.atom()->quat[l.index_of(1)], qe);
+  }
+  std::printf("errors: dt %.3e, dt then dt/2 %.3e, dt/2 %.3e\n", err_pure, err_mixed, err_fine);
+  EXPECT_LT(err_mixed, err_pure);
+  EXPECT_GT(err_mixed, err_fine);
+  // second order: the mixed run's error is about the average of the two
+  EXPECT_NEAR(err_mixed / (0.5 * (err_pure + err_fine)), 1.0, 0.2);
+}
+
+// reset_timestep and run N start/stop leave the trajectory bit-identical.
+TEST(FixNveFincham, ResetTimestepAndRunStartStopAreTransparent)
+{
+  Lammps a, b, c;
+  register_test_torque(a);
+  register_test_torque(b);
+  register_test_torque(c);
+  for (Lammps *l : {&a, &b, &c}) {
+    one_rod(*l, 1e-4);
+    l->cmd("fix tq all test/torque align 1e-4");
+  }
+  a.cmd("run 600");
+  b.cmds({"run 300", "reset_timestep 0", "run 300"});
+  c.cmds({"run 200 start 0 stop 600", "run 400 start 0 stop 600"});
+  auto sa = snapshot(a), sb = snapshot(b), sc = snapshot(c);
+  for (int k = 0; k < 3; k++) {
+    EXPECT_EQ(sa[1].omega[k], sb[1].omega[k]);
+    EXPECT_EQ(sa[1].omega[k], sc[1].omega[k]);
+  }
+  for (int k = 0; k < 4; k++) {
+    EXPECT_EQ(sa[1].quat[k], sb[1].quat[k]);
+    EXPECT_EQ(sa[1].quat[k], sc[1].quat[k]);
+  }
+}
+
+// omega set by the user between runs is taken as the new full-step value.
+TEST(FixNveFincham, OmegaSetBetweenRunsIsUsed)
+{
+  Lammps l;
+  one_rod(l, 1e-4);
+  l.cmds({"run 100", "set atom 1 omega 1 2 3", "run 0"});
+  const int i = l.index_of(1);
+  EXPECT_EQ(l.atom()->omega[i][0], 1.0);
+  EXPECT_EQ(l.atom()->omega[i][2], 3.0);
+  double R[3][3], w[3];
+  quat_to_mat(l.atom()->quat[i], R);
+  body_to_space(R, fix_array(l, "integ")[i], w);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(w[k], k + 1.0, 1e-14);
+  l.cmd("run 1");
+  // one free step of 1e-4 s changes |omega| by O(dt^2) only
+  const double n = std::sqrt(dot3(l.atom()->omega[i], l.atom()->omega[i]));
+  EXPECT_NEAR(n, std::sqrt(14.0), 1e-6);
+}
