@@ -1,0 +1,133 @@
+// ctest-label: restart
+// fix nve/fincham keeps its staggered body-frame angular velocity through a continued run and
+// through write_restart / read_restart into a new LAMMPS instance: the per-atom state comes back
+// bit for bit and the trajectory equals the uninterrupted one. A fix with a new ID has no state
+// and restarts from omega: since the start inverts Eqs. 10-12, that costs only rounding.
+#include "lammps_fixture.h"
+
+#include "fix.h"
+#include "modify.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+using namespace SpherocylTest;
+
+namespace {
+
+// 64 rods of random orientation, velocity and angular velocity in a periodic box, ballistic
+// translation, an orientation-dependent torque (test/torque align) and free precession.
+void gas(Lammps &l)
+{
+  register_test_torque(l);
+  l.cmds({"units si", "atom_style spherocyl", "atom_modify map array",
+          "region b block 0 0.4 0 0.4 0 0.4", "create_box 1 b",
+          "create_atoms 1 random 64 4711 NULL",
+          "spherocyl/set all diameter 0.02 length 0.04 density 2600 quat/random 99",
+          "variable vx atom normal(0,0.5,11)", "variable vy atom normal(0,0.5,12)",
+          "variable vz atom normal(0,0.5,13)", "velocity all set v_vx v_vy v_vz",
+          "variable wx atom normal(0,40,21)", "variable wy atom normal(0,40,22)",
+          "variable wz atom normal(0,40,23)", "set group all omega v_wx v_wy v_wz",
+          "fix integ all nve/fincham", "fix tq all test/torque align 2e-4", "timestep 1e-4"});
+}
+
+void reopen(Lammps &l, const std::string &file, const std::string &fix_id)
+{
+  register_test_torque(l);
+  l.cmds({"read_restart " + file, "fix " + fix_id + " all nve/fincham",
+          "fix tq all test/torque align 2e-4"});
+}
+
+double max_diff(Lammps &a, Lammps &b)
+{
+  auto sa = snapshot(a), sb = snapshot(b);
+  EXPECT_EQ(sa.size(), sb.size());
+  double d = 0.0;
+  for (auto &[tag, s] : sa) {
+    const auto &t = sb.at(tag);
+    for (int k = 0; k < 3; k++) {
+      d = std::fmax(d, std::fabs(s.x[k] - t.x[k]));
+      d = std::fmax(d, std::fabs(s.v[k] - t.v[k]));
+      d = std::fmax(d, std::fabs(s.omega[k] - t.omega[k]) / 40.0);
+    }
+    for (int k = 0; k < 4; k++) d = std::fmax(d, std::fabs(s.quat[k] - t.quat[k]));
+  }
+  return d;
+}
+
+}    // namespace
+
+TEST(FixNveFinchamRestart, ContinuedRunEqualsOneRun)
+{
+  Lammps a, b;
+  gas(a);
+  gas(b);
+  a.cmd("run 1000");
+  b.cmds({"run 500", "run 500"});
+  // not bit for bit: the setup of the second run remaps atoms into the periodic box
+  EXPECT_LE(max_diff(a, b), 1e-15);
+}
+
+// per-atom fix state by tag (all 7 columns)
+std::map<int, std::vector<double>> fix_state(Lammps &l, const std::string &id)
+{
+  std::map<int, std::vector<double>> out;
+  double **st = l.lmp()->modify->get_fix_by_id(id)->array_atom;
+  for (int i = 0; i < l.atom()->nlocal; i++) out[l.atom()->tag[i]] = std::vector<double>(st[i], st[i] + 7);
+  return out;
+}
+
+TEST(FixNveFinchamRestart, RestartEqualsOneRun)
+{
+  const std::string file = temp_path("fincham.restart");
+  Lammps a;
+  gas(a);
+  a.cmd("run 1000");
+  std::map<int, std::vector<double>> written;
+  {
+    Lammps b;
+    gas(b);
+    b.cmds({"run 500", "write_restart " + file});
+    written = fix_state(b, "integ");
+  }
+  Lammps c;
+  reopen(c, file, "integ");
+  auto read = fix_state(c, "integ");
+  ASSERT_EQ(read.size(), 64u);
+  for (auto &[tag, v] : written)
+    for (int k = 0; k < 7; k++) EXPECT_EQ(read.at(tag)[k], v[k]) << tag << " " << k;
+  c.cmd("run 500");
+  const double d = max_diff(a, c);
+  std::printf("restart vs uninterrupted: max difference %.3e\n", d);
+  EXPECT_LE(d, 1e-14);
+
+  // a fix with another ID has no stored state and restarts from omega: rounding only
+  Lammps e;
+  reopen(e, file, "other");
+  EXPECT_TRUE(std::isnan(fix_state(e, "other").begin()->second[6]));
+  e.cmd("run 500");
+  const double de = max_diff(a, e);
+  std::printf("restart without the fix state: max difference %.3e\n", de);
+  EXPECT_LE(de, 1e-12);
+}
+
+// a restart written during a run's first steps (state pending a start) also continues exactly
+TEST(FixNveFinchamRestart, RestartAfterRunZero)
+{
+  const std::string file = temp_path("fincham0.restart");
+  Lammps a;
+  gas(a);
+  a.cmds({"run 0", "run 300"});
+  {
+    Lammps b;
+    gas(b);
+    b.cmds({"run 0", "write_restart " + file});
+  }
+  Lammps c;
+  reopen(c, file, "integ");
+  c.cmd("run 300");
+  EXPECT_LE(max_diff(a, c), 1e-12);
+}
