@@ -19,12 +19,13 @@ class Case:
     elastic: elastic stage in Enskog collisions per particle."""
 
     def __init__(self, kind, n, xi, en, seed=1, vth=5.0, elastic=5.0, tcool=5.0, modes=16,
-                 damping="reduced", eta=params.ETA, nsnap=4, ndump=0, tag=""):
+                 damping="reduced", eta=params.ETA, nsnap=12, ndump=0, tstop=0.04, tag=""):
         if kind not in INPUTS:
             raise ValueError(f"unknown case kind {kind}")
         self.kind, self.n, self.xi, self.en, self.seed = kind, n, xi, en, seed
         self.vth, self.elastic, self.tcool, self.modes = vth, elastic, tcool, modes
         self.damping, self.eta, self.nsnap, self.ndump, self.tag = damping, eta, nsnap, ndump, tag
+        self.tstop = tstop    # stop once T_tr/T_tr(0) < tstop (0: run tcool Haff times)
 
     @property
     def name(self):
@@ -36,8 +37,13 @@ class Case:
         return base + (f"_{self.tag}" if self.tag else "")
 
     def lammps_vars(self, data, prefix):
-        v = {"data": data, "en": self.en, "elastic": self.elastic, "tcool": self.tcool,
-             "modes": self.modes, "prefix": prefix, "nsnap": self.nsnap}
+        # with tstop the run ends when T_tr/T_tr(0) < tstop; tcool is then only the upper
+        # bound (1.2 x the sphere-gas Haff time of that drop) that spaces the snapshots
+        tcool = self.tcool
+        if self.tstop > 0:
+            tcool = 1.2 * (1.0 / self.tstop**0.5 - 1.0)
+        v = {"data": data, "en": self.en, "elastic": self.elastic, "tcool": tcool,
+             "modes": self.modes, "prefix": prefix, "nsnap": self.nsnap, "tstop": self.tstop}
         if self.kind == "rods":
             v.update({"damping": self.damping, "ndump": self.ndump})
         return v

@@ -1,0 +1,55 @@
+#!/usr/bin/python3
+"""The README's main job: a small HCS case of rods (N = 1000, xi = 3, e_n = 0.88) with the
+paper's parameters, its LAMMPS granular-sphere reference from the same translational start,
+the analysis and one plot.
+
+  tools/run_main_job.py --lmp build/lmp --out out/main
+
+Writes OUT/<case>/ (data, log, series, snapshots, result.json), OUT/main_job.png and
+OUT/summary.txt. Runs in about 1-2 minutes on one core of a 2-core machine.
+"""
+import argparse
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from hcs import plots, runner  # noqa: E402
+from hcs_analyze import summary  # noqa: E402
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("--lmp", default=os.path.join(runner.ROOT, "build", "lmp"))
+    p.add_argument("--out", default=os.path.join(runner.ROOT, "out", "main"))
+    p.add_argument("--n", type=int, default=1000, help="number of rods (default 1000)")
+    p.add_argument("--xi", type=float, default=3.0)
+    p.add_argument("--en", type=float, default=0.88)
+    p.add_argument("--np", type=int, default=1, help="MPI ranks")
+    p.add_argument("--force", action="store_true", help="rerun finished cases")
+    a = p.parse_args(argv)
+    if not os.access(a.lmp, os.X_OK):
+        p.error(f"no LAMMPS executable at {a.lmp} (build first: cmake --build build)")
+    os.makedirs(a.out, exist_ok=True)
+    t_start = time.time()
+    common = dict(seed=1, vth=5.0, elastic=5.0, tstop=0.04, modes=16)
+    rods = runner.Case("rods", a.n, a.xi, a.en, ndump=2, **common)
+    spheres = runner.Case("granular-spheres", a.n, 1.0, a.en, **common)
+    print(f"main job: {rods.name} and {spheres.name} in {a.out}", flush=True)
+    r_rods = runner.run_case(rods, a.lmp, a.out, np_=a.np, force=a.force)
+    r_sph = runner.run_case(spheres, a.lmp, a.out, np_=a.np, force=a.force)
+    png = os.path.join(a.out, "main_job.png")
+    plots.fig_run(r_rods, png)
+    plots.fig_spheres([(f"rods xi={a.xi:g}", r_rods), ("LAMMPS granular spheres", r_sph)],
+                      os.path.join(a.out, "main_job_vs_spheres.png"))
+    text = summary(r_rods) + "\n" + summary(r_sph) + \
+        f"\nwall time {time.time() - t_start:.0f} s (LAMMPS: rods {r_rods['wall_s']:.0f} s, " \
+        f"spheres {r_sph['wall_s']:.0f} s)\nplots: {png}\n"
+    with open(os.path.join(a.out, "summary.txt"), "w") as f:
+        f.write(text)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
