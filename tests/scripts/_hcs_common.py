@@ -23,7 +23,7 @@ def args():
 def has_style(lmp, kind, name):
     """True if the LAMMPS executable lists the style (lmp -h)."""
     out = subprocess.run([lmp, "-h"], capture_output=True, text=True).stdout
-    start = out.find(f"* {kind} styles:")
+    start = out.find(f"* {kind.capitalize()} styles:")
     if start < 0:
         return False
     end = out.find("* ", start + 5)

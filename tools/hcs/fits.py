@@ -57,13 +57,18 @@ def quality_factor(tau, ttot_norm):
     return np.asarray(ttot_norm, dtype=float) * (1.0 + tau) ** 2 - 1.0
 
 
-def asymptotic_ratio(t, ttr, trot, last_fraction=0.3):
-    """Mean and standard error of T_tr/T_rot over the last fraction of the samples."""
+def asymptotic_ratio(t, ttr, trot, last_fraction=0.3, blocks=5):
+    """Mean of T_tr/T_rot over the last fraction of the samples, and its standard error from
+    the spread of `blocks` block means (successive samples are correlated over several
+    collisions, so the plain standard error of the mean would be far too small)."""
     t = np.asarray(t, dtype=float)
     ratio = np.asarray(ttr, dtype=float) / np.asarray(trot, dtype=float)
     sel = t >= t[0] + (1.0 - last_fraction) * (t[-1] - t[0])
     r = ratio[sel]
-    return float(np.mean(r)), float(np.std(r) / math.sqrt(max(len(r), 1)))
+    if len(r) < 2 * blocks:
+        return float(np.mean(r)), float(np.std(r))
+    means = [b.mean() for b in np.array_split(r, blocks)]
+    return float(np.mean(r)), float(np.std(means, ddof=1) / math.sqrt(blocks))
 
 
 def kurtosis(x):
