@@ -1,6 +1,7 @@
 """Shared helpers of the HCS script tests: argument parsing, paths, LAMMPS runs."""
 import argparse
 import os
+import re
 import subprocess
 import sys
 
@@ -23,11 +24,8 @@ def args():
 def has_style(lmp, kind, name):
     """True if the LAMMPS executable lists the style (lmp -h)."""
     out = subprocess.run([lmp, "-h"], capture_output=True, text=True).stdout
-    start = out.find(f"* {kind.capitalize()} styles:")
-    if start < 0:
-        return False
-    end = out.find("* ", start + 5)
-    return name in out[start:end].split()
+    m = re.search(rf"^\* {kind} styles:?\s*$(.*?)^\* ", out, re.I | re.M | re.S)
+    return bool(m) and name in m.group(1).split()
 
 
 def run_lammps(lmp, infile, workdir, variables, log, np_=1, mpirun=None):
