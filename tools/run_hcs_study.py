@@ -103,7 +103,7 @@ def main(argv=None):
             f"{rn['collisions_per_particle']:.0f} collisions per particle): max V_perp = "
             f"{rn['breakdown']['max_Vperp']:.3g}, max S = {rn['breakdown']['max_S']:.3g}, flags: "
             f"vortex {rn['breakdown']['vortex_onset']}, cluster {rn['breakdown']['cluster_onset']}.\n")
-    path = report.write(grid_res, a.doc, head, made, extra_text)
+    path = report.write(grid_res, a.doc, head, made, report.checks_text(grid_res) + extra_text)
     print(f"report: {path}; figures: {', '.join(made)}; total {(time.time() - t0) / 60:.1f} min")
     return 0
 

@@ -74,3 +74,37 @@ def write(results, outdir, header_text, made, extra_text=""):
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
     return path
+
+
+def checks_text(results):
+    """The issue's checks, evaluated on the grid results (text for report.rst)."""
+    out = ["Checks", "------", ""]
+    rods = [r for r in results if r["kind"] == "rods"]
+    # the sphere references: same N as the rods, the paper's packing fraction
+    gran = {r["en"]: r for r in results if r["kind"] == "granular-spheres"
+            and "_eta" not in r["name"] and (not rods or r["N"] == rods[0]["N"])}
+    for en in sorted({r["en"] for r in rods}):
+        ours = [r for r in rods if r["en"] == en and r["xi"] == 1.0]
+        g = gran.get(en)
+        if ours and g and "t0_fit_tr" in g:
+            o = ours[0]
+            d = o["t0_fit_tr"] / g["t0_fit_tr"] - 1
+            out.append(f"* e_n = {en:g}, spheres: t0 spherocyl(l=0) / t0 LAMMPS granular - 1 = "
+                       f"{100 * d:+.2f} % ({'within' if abs(d) < 0.02 else 'OUTSIDE'} 2 %); "
+                       f"vs Enskog: {100 * (o['t0_ratio_enskog'] - 1):+.2f} % and "
+                       f"{100 * (g['t0_ratio_enskog'] - 1):+.2f} % "
+                       f"({'within' if max(abs(o['t0_ratio_enskog'] - 1), abs(g['t0_ratio_enskog'] - 1)) < 0.05 else 'OUTSIDE'} 5 %)")
+    for en in sorted({r["en"] for r in rods}):
+        rr = sorted([r for r in rods if r["en"] == en and "ratio_tr_rot" in r], key=lambda r: r["xi"])
+        if rr:
+            out.append(f"* e_n = {en:g}, T_tr/T_rot: " + ", ".join(
+                f"xi {r['xi']:g}: {r['ratio_tr_rot']:.3f}+-{r['ratio_tr_rot_err']:.3f}" for r in rr))
+        dd = [r for r in rods if r["en"] == en and r["xi"] > 1.5 and "delta_max_abs" in r]
+        if dd:
+            worst = max(dd, key=lambda r: r["delta_max_abs"])
+            out.append(f"* e_n = {en:g}, xi > 1.5: max |Delta(tau)| = {worst['delta_max_abs']:.3f}"
+                       f" (xi {worst['xi']:g}, up to tau = {worst['tau_end']:.2f}; "
+                       f"{'below' if worst['delta_max_abs'] < 0.1 else 'ABOVE'} 10 %)")
+    flagged = [r["name"] for r in results if r["breakdown"].get("end") is not None]
+    out.append(f"* breakdown flags (compute hcs/modes): {', '.join(flagged) if flagged else 'none'}")
+    return "\n".join(out) + "\n"

@@ -51,6 +51,7 @@ class Case:
 
 def run_case(case, lmp, root, np_=1, mpirun="/usr/bin/mpirun", force=False, quiet=False):
     """Run (unless done) and analyse one case in root/case.name; returns the result dict."""
+    lmp, root = os.path.abspath(lmp), os.path.abspath(root)
     d = os.path.join(root, case.name)
     res_path = os.path.join(d, "result.json")
     if os.path.exists(res_path) and not force:
