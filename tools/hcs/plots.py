@@ -144,12 +144,14 @@ def fig6_distributions(res, path):
     """Scaled velocity and tumbling angular velocity distributions of one run at its snapshot
     times, with the unit Gaussian."""
     snaps = lammpslog.velocity_snapshots(res["prefix"])
+    if len(snaps) > 4:    # the start and three later times, evenly spread
+        snaps = [snaps[int(round(i * (len(snaps) - 1) / 3))] for i in range(4)]
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
-    dt = res.get("dt")
+    dt = res.get("dt") or 0.0
     for k, (step, cols) in enumerate(snaps):
         st = analysis.snapshot_stats(cols)
         col = plt.cm.plasma(k / max(len(snaps) - 1, 1))
-        lab = f"step {step}"
+        lab = f"t = {step * dt:.3g} s"
         c, h, g = fits.histogram_scaled(st["v"])
         a.semilogy(c, h, "o", ms=3, color=col, label=f"{lab}, kurt {st['kurtosis_v']:.2f}")
         c, h, g = fits.histogram_scaled(st["w_tumble"])
