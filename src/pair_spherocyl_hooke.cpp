@@ -532,6 +532,7 @@ double PairSpherocylHooke::single(int i, int j, int itype, int jtype, double rsq
 
 void PairSpherocylHooke::write_restart(FILE *fp)
 {
+  write_restart_settings(fp);
   for (int i = 1; i <= atom->ntypes; i++) {
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
@@ -545,6 +546,7 @@ void PairSpherocylHooke::write_restart(FILE *fp)
 
 void PairSpherocylHooke::read_restart(FILE *fp)
 {
+  read_restart_settings(fp);
   allocate();
   const int me = comm->me;
   for (int i = 1; i <= atom->ntypes; i++) {
