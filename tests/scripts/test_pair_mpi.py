@@ -1,0 +1,229 @@
+#!/usr/bin/env python3
+# ctest-label: mpi
+"""pair spherocyl/hooke on 1, 2 and 4 MPI ranks.
+
+A: forces, torques and energy of a periodic box of overlapping rods (friction, damping
+   effective, random velocities) with `run 0` agree between rank counts to roundoff.
+B: a short frictional run of the same box (core fix nve) agrees between rank counts.
+C: a sphere sliding on a long rod across subdomain boundaries (processors N 1 1): its
+   tangential spring history must follow the contact when the atoms migrate, so the 1-rank
+   and N-rank trajectories agree.
+Exit 0 pass, 1 fail, 77 skip (no mpirun).
+"""
+import argparse
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+
+def quat_from_axis(a):
+    a = np.asarray(a, float)
+    a = a / np.linalg.norm(a)
+    if a[2] < -1 + 1e-12:
+        return np.array([0.0, 1.0, 0.0, 0.0])
+    q = np.array([1.0 + a[2], -a[1], a[0], 0.0])
+    return q / np.linalg.norm(q)
+
+
+def segment_distance(x1, a1, h1, x2, a2, h2, samples=41):
+    """Coarse distance of two segments by sampling (only used to limit initial overlaps)."""
+    s = np.linspace(-h1, h1, samples)[:, None] * a1 + x1
+    t = np.linspace(-h2, h2, samples)[:, None] * a2 + x2
+    return np.min(np.linalg.norm(s[:, None, :] - t[None, :, :], axis=2))
+
+
+def write_data(path, rods, lo, hi):
+    with open(path, "w") as f:
+        f.write("pair mpi test\n\n%d atoms\n1 atom types\n\n" % len(rods))
+        for d in "xyz":
+            f.write("%.17g %.17g %slo %shi\n" % (lo, hi, d, d))
+        f.write("\nAtoms # spherocyl\n\n")
+        for n, r in enumerate(rods, 1):
+            q = quat_from_axis(r["axis"])
+            f.write("%d 1 %.17g %.17g 2600 %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n"
+                    % (n, r["d"], r["l"], *r["x"], *q))
+        f.write("\nVelocities\n\n")
+        for n, r in enumerate(rods, 1):
+            f.write("%d %.17g %.17g %.17g %.17g %.17g %.17g\n" % (n, *r["v"], *r["w"]))
+
+
+def run_lammps(args, workdir, name, script, nprocs):
+    inp = os.path.join(workdir, "in.%s.%d" % (name, nprocs))
+    with open(inp, "w") as f:
+        f.write(script)
+    cmd = [args.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs),
+           args.lmp, "-in", inp, "-log", os.path.join(workdir, "log.%s.%d" % (name, nprocs)),
+           "-screen", "none", "-nocite"]
+    res = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=300)
+    if res.returncode != 0:
+        print("FAILED:", " ".join(cmd))
+        print(res.stdout[-3000:], res.stderr[-3000:])
+        log = os.path.join(workdir, "log.%s.%d" % (name, nprocs))
+        if os.path.exists(log):
+            with open(log) as lf:
+                print(lf.read()[-3000:])
+        sys.exit(1)
+
+
+def read_dump(path):
+    with open(path) as f:
+        lines = f.readlines()
+    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
+    data = np.array([[float(v) for v in l.split()] for l in lines[start:]])
+    return data[np.argsort(data[:, 0])]
+
+
+def box_script(data, steps, dumpfile, procs_line=""):
+    return f"""units si
+atom_style spherocyl
+atom_modify map array
+boundary p p p
+comm_modify vel yes
+{procs_line}
+read_data {data}
+pair_style spherocyl/hooke damping effective
+pair_coeff * * kn 2.8e6 en 0.9 kt 8e5 gammat 5 mu 0.3
+neighbor 0.002 bin
+neigh_modify delay 0 every 1 check yes
+fix 1 all nve
+timestep 1e-6
+thermo_style custom step pe ke
+thermo_modify format float %.17g
+run {steps}
+variable pe equal pe
+print "PE ${{pe}}"
+write_dump all custom {dumpfile} id x y z vx vy vz fx fy fz tqx tqy tqz modify sort id format float %.17g
+"""
+
+
+def slide_script(data, dumpfile, procs_line):
+    return f"""units si
+atom_style spherocyl
+atom_modify map array
+boundary f f f
+comm_modify vel yes
+{procs_line}
+read_data {data}
+pair_style spherocyl/hooke
+pair_coeff * * kn 2.8e6 en 0.5 kt 8e5 mu 0.2
+neighbor 0.005 bin
+neigh_modify delay 0 every 1 check yes
+group ball id 2
+fix 1 ball nve
+fix 2 ball addforce 0 0 -5
+timestep 1e-6
+compute pl all pair/local p5
+compute ft all reduce max c_pl inputs local
+thermo_style custom step ke pe c_ft
+thermo 1000
+variable xb equal x[2]
+fix track all print 500 "XB ${{xb}}" file {dumpfile}.track screen no
+run 20000
+write_dump all custom {dumpfile} id x y z vx vy vz fx fy fz modify sort id format float %.17g
+"""
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--lmp", required=True)
+    p.add_argument("--mpirun", default="")
+    p.add_argument("--workdir", required=True)
+    args = p.parse_args()
+    if not args.mpirun or not os.path.exists(args.mpirun):
+        print("SKIP: no mpirun")
+        return 77
+    os.makedirs(args.workdir, exist_ok=True)
+    args.lmp = os.path.abspath(args.lmp)
+    failures = []
+
+    # --- A and B: a periodic box of rods with limited initial overlaps
+    rng = np.random.default_rng(4)
+    L, n, d, l = 0.12, 80, 0.012, 0.03
+    rods = []
+    while len(rods) < n:
+        x = rng.uniform(-L / 2, L / 2, 3)
+        a = rng.normal(size=3)
+        a /= np.linalg.norm(a)
+        ok = True
+        for r in rods:
+            dx = x - r["x"]
+            dx -= L * np.round(dx / L)
+            if np.linalg.norm(dx) > l + d + 1e-3:
+                continue
+            if segment_distance(r["x"] + dx, a, l / 2, r["x"], r["axis"], l / 2) < 0.9 * d:
+                ok = False
+                break
+        if ok:
+            rods.append({"x": x, "axis": a, "d": d, "l": l,
+                         "v": rng.normal(scale=0.5, size=3), "w": rng.normal(scale=30, size=3)})
+    box = os.path.join(args.workdir, "box.data")
+    write_data(box, rods, -L / 2, L / 2)
+
+    for steps, label, ftol, xtol in ((0, "A", 1e-11, 0.0), (3000, "B", 1e-7, 1e-10)):
+        dumps = {}
+        for npr in (1, 2, 4):
+            dump = os.path.join(args.workdir, "box%s.%d.dump" % (label, npr))
+            run_lammps(args, args.workdir, "box" + label, box_script(box, steps, dump), npr)
+            dumps[npr] = read_dump(dump)
+        ref = dumps[1]
+        fscale = np.max(np.abs(ref[:, 7:10]))
+        tscale = np.max(np.abs(ref[:, 10:13]))
+        if steps == 0 and fscale < 1.0:
+            failures.append("%s: no contacts (max |f| = %g)" % (label, fscale))
+        for npr in (2, 4):
+            df = np.max(np.abs(dumps[npr][:, 7:10] - ref[:, 7:10])) / fscale
+            dt = np.max(np.abs(dumps[npr][:, 10:13] - ref[:, 10:13])) / tscale
+            dx = np.max(np.abs(dumps[npr][:, 1:4] - ref[:, 1:4]))
+            print("%s: %d ranks vs 1: max rel force diff %.3g, torque %.3g, position %.3g m"
+                  % (label, npr, df, dt, dx))
+            if df > ftol or dt > ftol:
+                failures.append("%s: forces differ on %d ranks (%g, %g)" % (label, npr, df, dt))
+            if steps > 0 and dx > xtol:
+                failures.append("%s: positions differ on %d ranks (%g m)" % (label, npr, dx))
+
+    # --- C: friction history through migration
+    fn, kn = 5.0, 2.8e6
+    slide = [
+        {"x": np.array([0.0, 0.0, 0.0]), "axis": [1, 0, 0], "d": 0.02, "l": 0.08,
+         "v": [0, 0, 0], "w": [0, 0, 0]},
+        {"x": np.array([-0.012, 0.0, 0.02 - fn / kn]), "axis": [0, 0, 1], "d": 0.02, "l": 0.0,
+         "v": [1.6, 0.0, 0], "w": [0, 0, 0]},
+    ]
+    sdata = os.path.join(args.workdir, "slide.data")
+    write_data(sdata, slide, -0.05, 0.05)
+    res = {}
+    for npr in (1, 2, 4):
+        dump = os.path.join(args.workdir, "slide.%d.dump" % npr)
+        procs = "processors %d 1 1" % npr
+        run_lammps(args, args.workdir, "slide", slide_script(sdata, dump, procs), npr)
+        res[npr] = read_dump(dump)
+    with open(os.path.join(args.workdir, "slide.1.dump.track")) as f:
+        xs = [float(l.split()[1]) for l in f if l.startswith("XB")]
+    crossed = min(xs) < 0.0 < max(xs)
+    print("C: sphere x from %.4f to %.4f m (subdomain boundary at 0 for 2 and 4 ranks)"
+          % (min(xs), max(xs)))
+    if not crossed:
+        failures.append("C: the sphere did not cross a subdomain boundary")
+    # the sphere must have stopped by friction (Coulomb deceleration mu F_n / m)
+    ball = res[1][1]
+    if np.linalg.norm(ball[4:7]) > 1e-3:
+        failures.append("C: sphere still moving (%s)" % ball[4:7])
+    for npr in (2, 4):
+        dx = np.max(np.abs(res[npr][:, 1:4] - res[1][:, 1:4]))
+        dv = np.max(np.abs(res[npr][:, 4:7] - res[1][:, 4:7]))
+        print("C: %d ranks vs 1: position diff %.3g m, velocity diff %.3g m/s" % (npr, dx, dv))
+        if dx > 1e-12 or dv > 1e-10:
+            failures.append("C: sliding trajectory differs on %d ranks (%g, %g)" % (npr, dx, dv))
+
+    if failures:
+        print("FAIL:\n  " + "\n  ".join(failures))
+        return 1
+    print("PASS")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
