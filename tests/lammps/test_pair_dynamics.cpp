@@ -41,10 +41,11 @@ struct Collision {
 };
 
 // two bodies approaching along x, integrated with fix nve at dt = t_c / steps_per_tc
-Collision collide(const RodSpec &a, const RodSpec &b, double en, double steps_per_tc)
+Collision collide(const RodSpec &a, const RodSpec &b, double en, double steps_per_tc,
+                  const std::string &style = "spherocyl/hooke")
 {
   Lammps l;
-  setup_rods(l, {a, b}, "spherocyl/hooke", {"* * kn 2.8e6 en " + num(en)});
+  setup_rods(l, {a, b}, style, {"* * kn 2.8e6 en " + num(en)});
   const int i0 = l.index_of(1), j0 = l.index_of(2);
   const double m1 = l.atom()->rmass[i0], m2 = l.atom()->rmass[j0];
   const double mr = m1 * m2 / (m1 + m2);
@@ -110,6 +111,15 @@ TEST(PairDynamics, EndToEndRodsRestitution)
                                 R(0.01 + G, 0, 0, 1, 0, 0, 0.02, -0.6), 0.9, steps);
     EXPECT_NEAR(c.e, 0.9, restitution_bound(0.9, steps)) << steps;
   }
+}
+
+// limit_damping clips the attraction at the end of the contact: e rises above e_n
+// (0.8829 for e_n = 0.88, the known value for a clipped linear spring-dashpot)
+TEST(PairDynamics, LimitDampingRaisesRestitution)
+{
+  const Collision c = collide(R(-G, 0, 0, 0, 0, 1, 0.0, 0.5), R(G, 0, 0, 0, 0, 1, 0.0, -0.5),
+                              0.88, 5000, "spherocyl/hooke limit_damping");
+  EXPECT_NEAR(c.e, 0.8829, 2e-4);
 }
 
 TEST(PairDynamics, ElasticCollisionConservesEnergy)
