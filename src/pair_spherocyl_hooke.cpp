@@ -108,8 +108,7 @@ void PairSpherocylHooke::update_axes()
 {
   if (atom->nmax > nmax_axis) {
     nmax_axis = atom->nmax;
-    memory->destroy(axis);
-    memory->create(axis, nmax_axis, 3, "pair:axis");
+    memory->grow(axis, nmax_axis, 3, "pair:axis");
   }
   double **quat = atom->quat;
   const int nall = atom->nlocal + atom->nghost;

@@ -76,13 +76,13 @@ def read_dump(path):
     return data[np.argsort(data[:, 0])]
 
 
-def box_script(data, steps, dumpfile, procs_line=""):
+def box_script(data, steps, dumpfile, newton="on"):
     return f"""units si
+newton {newton}
 atom_style spherocyl
 atom_modify map array
 boundary p p p
 comm_modify vel yes
-{procs_line}
 read_data {data}
 pair_style spherocyl/hooke damping effective
 pair_coeff * * kn 2.8e6 en 0.9 kt 8e5 gammat 5 mu 0.3
@@ -163,26 +163,35 @@ def main():
     write_data(box, rods, -L / 2, L / 2)
 
     for steps, label, ftol, xtol in ((0, "A", 1e-11, 0.0), (3000, "B", 1e-7, 1e-10)):
-        dumps = {}
-        for npr in (1, 2, 4):
-            dump = os.path.join(args.workdir, "box%s.%d.dump" % (label, npr))
-            run_lammps(args, args.workdir, "box" + label, box_script(box, steps, dump), npr)
-            dumps[npr] = read_dump(dump)
-        ref = dumps[1]
+        dumps, pes = {}, {}
+        for npr, newton in ((1, "on"), (2, "on"), (4, "on"), (4, "off")):
+            key = "%d%s" % (npr, newton)
+            dump = os.path.join(args.workdir, "box%s.%s.dump" % (label, key))
+            run_lammps(args, args.workdir, "box" + label + newton,
+                       box_script(box, steps, dump, newton), npr)
+            dumps[key] = read_dump(dump)
+            with open(os.path.join(args.workdir, "log.box%s%s.%d" % (label, newton, npr))) as f:
+                pes[key] = float([l for l in f if l.startswith("PE ")][-1].split()[1])
+        ref = dumps["1on"]
         fscale = np.max(np.abs(ref[:, 7:10]))
         tscale = np.max(np.abs(ref[:, 10:13]))
         if steps == 0 and fscale < 1.0:
             failures.append("%s: no contacts (max |f| = %g)" % (label, fscale))
-        for npr in (2, 4):
-            df = np.max(np.abs(dumps[npr][:, 7:10] - ref[:, 7:10])) / fscale
-            dt = np.max(np.abs(dumps[npr][:, 10:13] - ref[:, 10:13])) / tscale
-            dx = np.max(np.abs(dumps[npr][:, 1:4] - ref[:, 1:4]))
-            print("%s: %d ranks vs 1: max rel force diff %.3g, torque %.3g, position %.3g m"
-                  % (label, npr, df, dt, dx))
-            if df > ftol or dt > ftol:
-                failures.append("%s: forces differ on %d ranks (%g, %g)" % (label, npr, df, dt))
+        for key in ("2on", "4on", "4off"):
+            df = np.max(np.abs(dumps[key][:, 7:10] - ref[:, 7:10])) / fscale
+            dt = np.max(np.abs(dumps[key][:, 10:13] - ref[:, 10:13])) / tscale
+            dx = np.max(np.abs(dumps[key][:, 1:4] - ref[:, 1:4]))
+            dpe = abs(pes[key] - pes["1on"]) / max(abs(pes["1on"]), 1e-300)
+            print("%s: %s vs 1 rank: max rel force diff %.3g, torque %.3g, position %.3g m, "
+                  "pe %.3g" % (label, key.replace("on", " ranks newton on").replace(
+                      "off", " ranks newton off"), df, dt, dx, dpe))
+            if df > ftol or dt > ftol or dpe > ftol:
+                failures.append("%s: forces/energy differ for %s (%g, %g, %g)"
+                                % (label, key, df, dt, dpe))
             if steps > 0 and dx > xtol:
-                failures.append("%s: positions differ on %d ranks (%g m)" % (label, npr, dx))
+                failures.append("%s: positions differ for %s (%g m)" % (label, key, dx))
+        if steps == 0 and not pes["1on"] > 0:
+            failures.append("%s: no contact energy" % label)
 
     # --- C: friction history through migration
     fn, kn = 5.0, 2.8e6
