@@ -108,8 +108,7 @@ void PairSpherocylHooke::update_axes()
 {
   if (atom->nmax > nmax_axis) {
     nmax_axis = atom->nmax;
-    memory->destroy(axis);
-    memory->create(axis, nmax_axis, 3, "pair:axis");
+    memory->grow(axis, nmax_axis, 3, "pair:axis");
   }
   double **quat = atom->quat;
   const int nall = atom->nlocal + atom->nghost;
@@ -532,6 +531,7 @@ double PairSpherocylHooke::single(int i, int j, int itype, int jtype, double rsq
 
 void PairSpherocylHooke::write_restart(FILE *fp)
 {
+  write_restart_settings(fp);
   for (int i = 1; i <= atom->ntypes; i++) {
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
@@ -545,6 +545,7 @@ void PairSpherocylHooke::write_restart(FILE *fp)
 
 void PairSpherocylHooke::read_restart(FILE *fp)
 {
+  read_restart_settings(fp);
   allocate();
   const int me = comm->me;
   for (int i = 1; i <= atom->ntypes; i++) {
