@@ -19,6 +19,14 @@ namespace {
 constexpr double DT = 2.243721e-4 / 50.0;
 constexpr int NSIDE = 7;    // 343 rods on a cubic lattice, eta = 0.045 as in the paper
 
+// full precision (std::to_string would round to 6 decimals)
+std::string num(double x)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", x);
+  return buf;
+}
+
 std::string setup_error(Lammps &l)
 {
   const double vp = 1.098633e-5, eta = 0.045, natoms = NSIDE * NSIDE * NSIDE;
@@ -26,7 +34,7 @@ std::string setup_error(Lammps &l)
   const double a = box / NSIDE;                       // > rod length 5.21 cm: no overlaps
   return l.error_of(
       {"units si", "atom_style spherocyl", "atom_modify map array", "comm_modify vel yes",
-       "lattice sc " + std::to_string(a) + " origin 0.5 0.5 0.5",
+       "lattice sc " + num(a) + " origin 0.5 0.5 0.5",
        "region b block 0 " + std::to_string(NSIDE) + " 0 " + std::to_string(NSIDE) + " 0 " +
            std::to_string(NSIDE),
        "create_box 1 b", "create_atoms 1 box",
@@ -34,10 +42,10 @@ std::string setup_error(Lammps &l)
        "pair_style spherocyl/hooke", "pair_coeff * * kn 2.8e6 en 1.0",
        "neighbor 0.005 bin", "neigh_modify every 1 delay 0 check yes",
        "compute ttr all temp/spherocyl dof translate",
-       // v_th = sqrt(T/m) = 10 m/s: a few collisions per rod in 20000 steps
-       "velocity all create 2.0689e23 8765 dist gaussian mom yes temp ttr",
+       // v_th = sqrt(k_B T/m) = 5 m/s: overlaps stay below ~10 % of r, a few collisions per rod
+       "velocity all create 5.172e22 8765 dist gaussian mom yes temp ttr",
        "set group all omega 0 0 0", "fix integ all nve/fincham",
-       "timestep " + std::to_string(DT),
+       "timestep " + num(DT),
        "compute erot all erotate/spherocyl", "compute ke all ke",
        "variable etot equal c_ke+c_erot+pe",
        "variable Ttr equal 2*c_ke/(3*atoms)", "variable Trot equal c_erot[1]/atoms",
