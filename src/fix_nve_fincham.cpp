@@ -39,7 +39,7 @@ static constexpr double OMEGA_MATCH_TOL = 1.0e-13;
 /* ---------------------------------------------------------------------- */
 
 FixNVEFincham::FixNVEFincham(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), avec(nullptr), state(nullptr)
+    Fix(lmp, narg, arg), avec(nullptr), state(nullptr), nmax_state(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix nve/fincham command: it takes no arguments");
 
@@ -61,7 +61,6 @@ FixNVEFincham::FixNVEFincham(LAMMPS *lmp, int narg, char **arg) :
   FixNVEFincham::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -255,15 +254,22 @@ void FixNVEFincham::final_integrate()
 
 /* ---------------------------------------------------------------------- */
 
+// new rows hold no state (NaN): atoms made by create_atoms or read_data after the fix was
+// defined start from their omega like the others
 void FixNVEFincham::grow_arrays(int nmax)
 {
   memory->grow(state, nmax, NSTATE, "nve/fincham:state");
+  for (int i = nmax_state; i < nmax; i++) FixNVEFincham::set_arrays(i);
+  nmax_state = nmax;
   array_atom = state;
 }
 
-void FixNVEFincham::copy_arrays(int i, int j, int /*delflag*/)
+// with delflag, atom i moved into the slot of a deleted atom: its old row is free, and a later
+// create_atoms must not find a state there
+void FixNVEFincham::copy_arrays(int i, int j, int delflag)
 {
   memcpy(state[j], state[i], sizeof(double) * NSTATE);
+  if (delflag && i != j) FixNVEFincham::set_arrays(i);
 }
 
 // new atom: no state yet; setup() or initial_integrate() start it from atom->omega

@@ -46,6 +46,7 @@ class FixNVEFincham : public Fix {
  private:
   class AtomVecSpherocyl *avec;
   double **state;
+  int nmax_state;    // rows of state allocated
 
   void principal_moments(int, double *) const;
   void body_torque(int, const double R[3][3], double *) const;

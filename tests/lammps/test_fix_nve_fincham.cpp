@@ -323,3 +323,27 @@ TEST(FixNveFincham, OmegaSetBetweenRunsIsUsed)
   const double n = std::sqrt(dot3(l.atom()->omega[i], l.atom()->omega[i]));
   EXPECT_NEAR(n, std::sqrt(14.0), 1e-6);
 }
+
+// atoms created after the fix (and into rows freed by delete_atoms) start from their omega
+TEST(FixNveFincham, AtomsCreatedLaterStartFromTheirOmega)
+{
+  Lammps l;
+  one_rod(l, 1e-4);
+  l.cmds({"create_atoms 1 single 0.5 0.5 0.5", "create_atoms 1 single -0.5 -0.5 -0.5",
+          "group new id 2 3", "spherocyl/set new diameter 0.02 length 0.04 density 2600 quat 1 0 0 0",
+          "set atom 2 omega 1 2 3", "set atom 3 omega -3 1 2", "run 100", "delete_atoms group new",
+          "create_atoms 1 single 0.5 -0.5 0.5", "group new2 id 2",
+          "spherocyl/set new2 diameter 0.02 length 0.04 density 2600 quat 1 0 0 0",
+          "set atom 2 omega 2 -1 3", "run 0"});
+  ASSERT_EQ(l.atom()->natoms, 2);
+  const int i = l.index_of(2);
+  ASSERT_GE(i, 0);
+  double **st = fix_array(l, "integ");
+  EXPECT_EQ(st[i][0], 2.0);    // quat 1 0 0 0: body frame = space frame
+  EXPECT_EQ(st[i][1], -1.0);
+  EXPECT_EQ(st[i][2], 3.0);
+  l.cmd("run 100");
+  const double n = std::sqrt(dot3(l.atom()->omega[i], l.atom()->omega[i]));
+  EXPECT_NEAR(n, std::sqrt(14.0), 1e-6);
+  EXPECT_EQ(st[i][2], 3.0);    // axial spin of the free rod
+}
