@@ -347,3 +347,28 @@ TEST(FixNveFincham, AtomsCreatedLaterStartFromTheirOmega)
   EXPECT_NEAR(n, std::sqrt(14.0), 1e-6);
   EXPECT_EQ(st[i][2], 3.0);    // axial spin of the free rod
 }
+
+// fix dt/reset changes dt during the run (here every 50 steps, from 1e-3 s down to ~5e-4 s as
+// a constant force speeds the rod up): the free rotation stays second-order accurate, between
+// the errors of runs at the largest and the smallest step.
+TEST(FixNveFincham, FixDtResetDuringRun)
+{
+  ExactTop top;
+  const double m = RHO * volume(0.5 * DIAM, LEN);
+  Lammps l;
+  one_rod(l, 1e-3);
+  l.cmds({"velocity all set 1 0 0", "fix push all addforce " + std::to_string(m) + " 0 0",
+          "fix dtr all dt/reset 50 NULL NULL 1e-3 units box", "thermo 50",
+          "thermo_style custom step dt time", "run 1400"});
+  const double t = l.thermo("time"), dt_end = l.thermo("dt");
+  EXPECT_NEAR(dt_end, 1e-3 / (1.0 + t), 1e-4);
+  double qe[4];
+  top.quat(t, qe);
+  const double err = rot_error(l.atom()->quat[l.index_of(1)], qe);
+  // the fixed-step errors at t = 1 s are 6.1e-4 (dt 1e-3) and 1.5e-4 (dt 5e-4): C dt^2 t
+  const double c = 6.118e-4 / (1e-3 * 1e-3);
+  std::printf("dt/reset: t = %.4f s, dt %.3e -> %.3e, error %.3e (fixed steps: %.3e .. %.3e)\n",
+              t, 1e-3, dt_end, err, c * dt_end * dt_end * t, c * 1e-6 * t);
+  EXPECT_LT(err, c * 1e-6 * t);
+  EXPECT_GT(err, c * dt_end * dt_end * t);
+}
