@@ -15,7 +15,6 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "spherocyl_inertia.h"
 #include "tokenizer.h"
 #include "update.h"
 
@@ -124,21 +123,10 @@ double PairSpherocylHooke::contact_gamma(int i, int j, int itype, int jtype,
                                          const ContactGeom &g, const double *axis_i,
                                          const double *axis_j)
 {
-  const double pref = gfac[itype][jtype];
-  if (pref == 0.0) return 0.0;
-  const double *rmass = atom->rmass;
-  double m;
-  if (damping_mode == DAMP_EFFECTIVE) {
-    const double *radius = atom->radius, *length = avec->length;
-    double Ii[3], Ij[3];
-    principal_inertia(rmass[i], radius[i], length[i], Ii);
-    principal_inertia(rmass[j], radius[j], length[j], Ij);
-    const double ii[2] = {Ii[0], Ii[2]}, ij[2] = {Ij[0], Ij[2]};
-    m = effective_mass(g, rmass[i], axis_i, ii, rmass[j], axis_j, ij);
-  } else {
-    m = reduced_mass(rmass[i], rmass[j]);
-  }
-  return normal_damping(pref, kn[itype][jtype], m);
+  const double *rmass = atom->rmass, *radius = atom->radius, *length = avec->length;
+  return contact_damping(damping_mode == DAMP_EFFECTIVE, gfac[itype][jtype], kn[itype][jtype], g,
+                         rmass[i], radius[i], length[i], axis_i, rmass[j], radius[j], length[j],
+                         axis_j);
 }
 
 void PairSpherocylHooke::pair_params(int i, int j, int itype, int jtype, const ContactGeom &g,

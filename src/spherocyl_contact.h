@@ -145,6 +145,30 @@ SPHEROCYL_INLINE double effective_mass(const ContactGeom &g, double mi, const do
   return 1.0 / inv;
 }
 
+// Normal damping coefficient of one contact from the restitution prefactor
+// (damping_prefactor(e_n)): gamma = prefactor sqrt(k_n m) with m the reduced mass
+// m_i m_j / (m_i + m_j) (effective = 0, the paper's choice) or the effective mass along the
+// normal at the contact point (effective = 1; moments of inertia from mass, cap radius r and
+// cylinder length l of each rod).
+SPHEROCYL_INLINE double contact_damping(int effective, double prefactor, double kn,
+                                        const ContactGeom &g, double mi, double ri, double li,
+                                        const double axis_i[3], double mj, double rj,
+                                        double lj, const double axis_j[3])
+{
+  if (prefactor == 0.0) return 0.0;
+  double m;
+  if (effective) {
+    double Ii[3], Ij[3];
+    principal_inertia(mi, ri, li, Ii);
+    principal_inertia(mj, rj, lj, Ij);
+    const double ii[2] = {Ii[0], Ii[2]}, ij[2] = {Ij[0], Ij[2]};
+    m = effective_mass(g, mi, axis_i, ii, mj, axis_j, ij);
+  } else {
+    m = reduced_mass(mi, mj);
+  }
+  return normal_damping(prefactor, kn, m);
+}
+
 // Velocity of i relative to j at the contact point: (v_i + w_i x a_i) - (v_j + w_j x a_j).
 SPHEROCYL_INLINE void contact_relative_velocity(const ContactGeom &g, const double vi[3],
                                                 const double wi[3], const double vj[3],

@@ -414,3 +414,32 @@ TEST(HookeForce, FrictionDissipates)
   }
   EXPECT_GT(work_in - (f.energy - e0), 1e-3);    // it did dissipate
 }
+
+// contact_damping: reduced mass (paper) or effective mass; both agree for central contacts
+TEST(Damping, ContactDampingModes)
+{
+  const double pref = damping_prefactor(0.88), kn = 2.8e6;
+  const double ax[3] = {1, 0, 0}, ay[3] = {0, 1, 0};
+  ContactGeom g;
+  // crossed rods, contact off the centre of rod i (x = 0.02)
+  const double xoff[3] = {0.02, 0, 0.019}, xmid[3] = {0, 0, 0.019};
+  ASSERT_TRUE(contact_geometry(ZERO, ax, 0.03, 0.01, xoff, ay, 0.02, 0.01, g));
+  const double mi = 0.03, mj = 0.02;
+  const double red = contact_damping(0, pref, kn, g, mi, 0.01, 0.06, ax, mj, 0.01, 0.04, ay);
+  EXPECT_NEAR(red, pref * std::sqrt(kn * mi * mj / (mi + mj)), 1e-12 * red);
+  double Ii[3], Ij[3];
+  principal_inertia(mi, 0.01, 0.06, Ii);
+  principal_inertia(mj, 0.01, 0.04, Ij);
+  const double ii[2] = {Ii[0], Ii[2]}, ij[2] = {Ij[0], Ij[2]};
+  const double mstar = effective_mass(g, mi, ax, ii, mj, ay, ij);
+  const double eff = contact_damping(1, pref, kn, g, mi, 0.01, 0.06, ax, mj, 0.01, 0.04, ay);
+  EXPECT_NEAR(eff, pref * std::sqrt(kn * mstar), 1e-12 * eff);
+  EXPECT_LT(eff, 0.9 * red);    // rotation softens an off-centre contact
+  // at the centres: no lever arm across the normal, m* = m_r
+  ASSERT_TRUE(contact_geometry(ZERO, ax, 0.03, 0.01, xmid, ay, 0.02, 0.01, g));
+  EXPECT_NEAR(contact_damping(1, pref, kn, g, mi, 0.01, 0.06, ax, mj, 0.01, 0.04, ay),
+              contact_damping(0, pref, kn, g, mi, 0.01, 0.06, ax, mj, 0.01, 0.04, ay), 1e-12);
+  EXPECT_EQ(contact_damping(1, damping_prefactor(1.0), kn, g, mi, 0.01, 0.06, ax, mj, 0.01,
+                            0.04, ay),
+            0.0);
+}
