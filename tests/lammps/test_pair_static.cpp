@@ -8,6 +8,8 @@
 #include "spherocyl_math.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 
 using namespace SpherocylTest;
@@ -240,6 +242,7 @@ TEST(PairStatic, SphereLimitEqualsGranularHooke)
       fmax = std::fmax(fmax, std::fabs(gran.atom()->f[gran.index_of(m)][k]));
   ASSERT_GT(fmax, 100.0);
   int compared = 0;
+  double maxrel = 0.0;
   for (int m = 1; m <= n; m++) {
     const int a = rods.index_of(m), b = gran.index_of(m);
     ASSERT_NEAR(rods.atom()->rmass[a], gran.atom()->rmass[b], 1e-15 * gran.atom()->rmass[b]);
@@ -250,7 +253,26 @@ TEST(PairStatic, SphereLimitEqualsGranularHooke)
       EXPECT_NEAR(rods.atom()->torque[a][k], 0.0, 1e-14 * fmax);
       EXPECT_NEAR(gran.atom()->torque[b][k], 0.0, 1e-14 * fmax);
       if (fg != 0.0) compared++;
+      maxrel = std::fmax(maxrel, std::fabs(fr - fg) / std::fmax(std::fabs(fg), 1e-3 * fmax));
     }
   }
   EXPECT_GT(compared, 30);
+  if (std::getenv("PAIR_DEBUG"))
+    std::fprintf(stderr, "sphere limit: %d force components, max relative difference %.3g\n",
+                 compared, maxrel);
+}
+
+// virial of one T-shaped contact: W_ab = (x_i - x_j)_a F_b, pressure = tr W / (3 V)
+TEST(PairStatic, VirialOfOffCentreContact)
+{
+  Lammps l;
+  setup_rods(l, {R(0, 0, 0, 1, 0, 0), R(0.01, 0, 0.039, 0, 0, 1)}, "spherocyl/hooke",
+             {"* * kn 2.8e6 en 0.9"});
+  l.cmds({"thermo_style custom step press pxx pzz pxz", "run 0"});
+  const double V = 8.0;    // box -1..1 cubed
+  // F on 1 = (0, 0, -F0), x_1 - x_2 = (-0.01, 0, -0.039)
+  EXPECT_NEAR(l.thermo("pzz"), 0.039 * F0 / V, 1e-9 * F0 / V);
+  EXPECT_NEAR(l.thermo("pxz"), 0.01 * F0 / V, 1e-9 * F0 / V);
+  EXPECT_NEAR(l.thermo("pxx"), 0.0, 1e-9 * F0 / V);
+  EXPECT_NEAR(l.thermo("press"), 0.039 * F0 / (3 * V), 1e-9 * F0 / V);
 }
