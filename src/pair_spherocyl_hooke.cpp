@@ -582,3 +582,10 @@ void PairSpherocylHooke::write_data_all(FILE *fp)
       fmt::print(fp, "{} {} kn {:.17g} en {:.17g} kt {:.17g} gammat {:.17g} mu {:.17g}\n", i, j,
                  kn[i][j], en[i][j], kt[i][j], gammat[i][j], mu[i][j]);
 }
+
+/* ---------------------------------------------------------------------- */
+
+double PairSpherocylHooke::memory_usage()
+{
+  return Pair::memory_usage() + 3.0 * nmax_axis * sizeof(double);
+}

@@ -40,6 +40,7 @@ class PairSpherocylHooke : public Pair {
   void read_restart_settings(FILE *) override;
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
+  double memory_usage() override;
 
   enum { DAMP_REDUCED = 0, DAMP_EFFECTIVE = 1 };
 

@@ -167,6 +167,17 @@ TEST(PairInput, NamedParameterSets)
             std::string::npos);
 }
 
+TEST(PairInput, ParameterFileUnitsChecked)
+{
+  Lammps l;
+  const std::string f = temp_path("in.data");
+  write_file(f, rods_data({R(0, 0, 0), R(0, 0.019, 0)}, -1, 1));
+  const std::string err = l.error_of({"units cgs", "atom_style spherocyl", "read_data " + f,
+                                      "pair_style spherocyl/hooke",
+                                      "pair_coeff * * " + POT + " en088"});
+  EXPECT_NE(err.find("requires si units but cgs units are in use"), std::string::npos) << err;
+}
+
 TEST(PairInput, MixingIsGeometric)
 {
   Lammps l;
