@@ -138,6 +138,14 @@ void AtomVecSpherocyl::pack_data_post(int ilocal)
 
 /* ---------------------------------------------------------------------- */
 
+AtomVecSpherocyl *AtomVecSpherocyl::of(Atom *atom)
+{
+  if (auto avec = dynamic_cast<AtomVecSpherocyl *>(atom->avec)) return avec;
+  return dynamic_cast<AtomVecSpherocyl *>(atom->style_match("spherocyl"));
+}
+
+/* ---------------------------------------------------------------------- */
+
 void AtomVecSpherocyl::set_shape(int i, double diameter, double len, double rho)
 {
   radius[i] = 0.5 * diameter;

@@ -34,6 +34,9 @@ class AtomVecSpherocyl : virtual public AtomVec {
   // per-atom cylinder length (0 = sphere); registered with Atom as "length"
   double *length;
 
+  // the spherocyl AtomVec of this simulation (also /kk or a hybrid sub-style), or nullptr
+  static AtomVecSpherocyl *of(class Atom *atom);
+
   // set diameter, length and density of atom i together (mass from the spherocylinder volume)
   void set_shape(int i, double diameter, double len, double density);
   double density(int i) const;

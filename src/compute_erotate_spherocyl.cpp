@@ -36,7 +36,7 @@ ComputeERotateSpherocyl::~ComputeERotateSpherocyl()
 
 void ComputeERotateSpherocyl::init()
 {
-  avec = dynamic_cast<AtomVecSpherocyl *>(atom->style_match("spherocyl"));
+  avec = AtomVecSpherocyl::of(atom);
   if (!avec)
     error->all(FLERR, "Compute erotate/spherocyl requires atom style spherocyl (atom style is {})",
                atom->atom_style);

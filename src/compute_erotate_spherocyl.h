@@ -25,7 +25,7 @@ class ComputeERotateSpherocyl : public Compute {
   double compute_scalar() override;
   void compute_vector() override;
 
- private:
+ protected:
   class AtomVecSpherocyl *avec;
   void sum_energies(double &tumble, double &spin);
 };

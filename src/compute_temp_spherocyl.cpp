@@ -67,7 +67,7 @@ ComputeTempSpherocyl::~ComputeTempSpherocyl()
 
 void ComputeTempSpherocyl::init()
 {
-  avec = dynamic_cast<AtomVecSpherocyl *>(atom->style_match("spherocyl"));
+  avec = AtomVecSpherocyl::of(atom);
   if (!avec)
     error->all(FLERR, "Compute temp/spherocyl requires atom style spherocyl (atom style is {})",
                atom->atom_style);

@@ -27,7 +27,7 @@ class ComputeTempSpherocyl : public Compute {
   double compute_scalar() override;
   void compute_vector() override;
 
- private:
+ protected:
   enum { ALL, TRANSLATE, ROTATE };
   int mode;
   bool spin;

@@ -43,7 +43,7 @@ FixNVEFincham::FixNVEFincham(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg != 3) error->all(FLERR, "Illegal fix nve/fincham command: it takes no arguments");
 
-  avec = dynamic_cast<AtomVecSpherocyl *>(atom->style_match("spherocyl"));
+  avec = AtomVecSpherocyl::of(atom);
   if (!avec)
     error->all(FLERR, "Fix nve/fincham requires atom style spherocyl (atom style is {})",
                atom->atom_style);
@@ -87,7 +87,7 @@ int FixNVEFincham::setmask()
 
 void FixNVEFincham::init()
 {
-  avec = dynamic_cast<AtomVecSpherocyl *>(atom->style_match("spherocyl"));
+  avec = AtomVecSpherocyl::of(atom);
   if (!avec)
     error->all(FLERR, "Fix nve/fincham requires atom style spherocyl (atom style is {})",
                atom->atom_style);

@@ -43,7 +43,7 @@ class FixNVEFincham : public Fix {
   // w at the half step (f_ID[4-6]), and the timestep the staggered value belongs to
   static constexpr int WFULL = 0, WHALF = 3, DTSTATE = 6, NSTATE = 7;
 
- private:
+ protected:
   class AtomVecSpherocyl *avec;
   double **state;
   int nmax_state;    // rows of state allocated

@@ -393,7 +393,7 @@ void PairSpherocylHooke::set_pair(int i, int j, double kn_, double en_, double k
 
 void PairSpherocylHooke::init_style()
 {
-  avec = dynamic_cast<AtomVecSpherocyl *>(atom->style_match("spherocyl"));
+  avec = AtomVecSpherocyl::of(atom);
   if (!avec) error->all(FLERR, "Pair style spherocyl/hooke requires atom_style spherocyl");
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair style spherocyl/hooke requires ghost atoms store velocity: "

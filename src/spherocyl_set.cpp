@@ -27,7 +27,7 @@ void SpherocylSet::command(int narg, char **arg)
   if (domain->box_exist == 0) error->all(FLERR, "spherocyl/set command before simulation box is defined");
   if (narg < 3) utils::missing_cmd_args(FLERR, "spherocyl/set", error);
 
-  auto avec = dynamic_cast<AtomVecSpherocyl *>(atom->style_match("spherocyl"));
+  auto avec = AtomVecSpherocyl::of(atom);
   if (!avec) error->all(FLERR, "spherocyl/set requires atom_style spherocyl");
 
   const int igroup = group->find(arg[0]);

@@ -67,3 +67,6 @@ if(NOT PKG_KOKKOS)
   set_tests_properties(input.configure_kokkos_missing PROPERTIES LABELS input
     PASS_REGULAR_EXPRESSION "PKG_KOKKOS=on, but .* no installed.*Pass -D[ \n]+Kokkos_ROOT=")
 endif()
+
+# Kokkos tests: run with PKG_KOKKOS=on, reported as skipped (with the reason) otherwise.
+add_subdirectory(kokkos)

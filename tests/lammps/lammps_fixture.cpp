@@ -99,7 +99,7 @@ int Lammps::index_of(int tag)
 
 double *Lammps::length()
 {
-  auto avec = dynamic_cast<AtomVecSpherocyl *>(atom()->style_match("spherocyl"));
+  auto avec = AtomVecSpherocyl::of(atom());
   return avec ? avec->length : nullptr;
 }
 
