@@ -43,9 +43,10 @@ class FixNVEFincham : public Fix {
   // w at the half step (f_ID[4-6]), and the timestep the staggered value belongs to
   static constexpr int WFULL = 0, WHALF = 3, DTSTATE = 6, NSTATE = 7;
 
- private:
+ protected:
   class AtomVecSpherocyl *avec;
   double **state;
+  int nmax_state;    // rows of state allocated
 
   void principal_moments(int, double *) const;
   void body_torque(int, const double R[3][3], double *) const;

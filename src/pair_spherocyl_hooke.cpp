@@ -15,7 +15,6 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "spherocyl_inertia.h"
 #include "tokenizer.h"
 #include "update.h"
 
@@ -108,8 +107,7 @@ void PairSpherocylHooke::update_axes()
 {
   if (atom->nmax > nmax_axis) {
     nmax_axis = atom->nmax;
-    memory->destroy(axis);
-    memory->create(axis, nmax_axis, 3, "pair:axis");
+    memory->grow(axis, nmax_axis, 3, "pair:axis");
   }
   double **quat = atom->quat;
   const int nall = atom->nlocal + atom->nghost;
@@ -125,21 +123,10 @@ double PairSpherocylHooke::contact_gamma(int i, int j, int itype, int jtype,
                                          const ContactGeom &g, const double *axis_i,
                                          const double *axis_j)
 {
-  const double pref = gfac[itype][jtype];
-  if (pref == 0.0) return 0.0;
-  const double *rmass = atom->rmass;
-  double m;
-  if (damping_mode == DAMP_EFFECTIVE) {
-    const double *radius = atom->radius, *length = avec->length;
-    double Ii[3], Ij[3];
-    principal_inertia(rmass[i], radius[i], length[i], Ii);
-    principal_inertia(rmass[j], radius[j], length[j], Ij);
-    const double ii[2] = {Ii[0], Ii[2]}, ij[2] = {Ij[0], Ij[2]};
-    m = effective_mass(g, rmass[i], axis_i, ii, rmass[j], axis_j, ij);
-  } else {
-    m = reduced_mass(rmass[i], rmass[j]);
-  }
-  return normal_damping(pref, kn[itype][jtype], m);
+  const double *rmass = atom->rmass, *radius = atom->radius, *length = avec->length;
+  return contact_damping(damping_mode == DAMP_EFFECTIVE, gfac[itype][jtype], kn[itype][jtype], g,
+                         rmass[i], radius[i], length[i], axis_i, rmass[j], radius[j], length[j],
+                         axis_j);
 }
 
 void PairSpherocylHooke::pair_params(int i, int j, int itype, int jtype, const ContactGeom &g,
@@ -406,7 +393,7 @@ void PairSpherocylHooke::set_pair(int i, int j, double kn_, double en_, double k
 
 void PairSpherocylHooke::init_style()
 {
-  avec = dynamic_cast<AtomVecSpherocyl *>(atom->style_match("spherocyl"));
+  avec = AtomVecSpherocyl::of(atom);
   if (!avec) error->all(FLERR, "Pair style spherocyl/hooke requires atom_style spherocyl");
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair style spherocyl/hooke requires ghost atoms store velocity: "
@@ -532,6 +519,7 @@ double PairSpherocylHooke::single(int i, int j, int itype, int jtype, double rsq
 
 void PairSpherocylHooke::write_restart(FILE *fp)
 {
+  write_restart_settings(fp);
   for (int i = 1; i <= atom->ntypes; i++) {
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
@@ -545,6 +533,7 @@ void PairSpherocylHooke::write_restart(FILE *fp)
 
 void PairSpherocylHooke::read_restart(FILE *fp)
 {
+  read_restart_settings(fp);
   allocate();
   const int me = comm->me;
   for (int i = 1; i <= atom->ntypes; i++) {
@@ -592,4 +581,11 @@ void PairSpherocylHooke::write_data_all(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++)
       fmt::print(fp, "{} {} kn {:.17g} en {:.17g} kt {:.17g} gammat {:.17g} mu {:.17g}\n", i, j,
                  kn[i][j], en[i][j], kt[i][j], gammat[i][j], mu[i][j]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSpherocylHooke::memory_usage()
+{
+  return Pair::memory_usage() + 3.0 * nmax_axis * sizeof(double);
 }
