@@ -43,4 +43,10 @@ c.check(bc["max_flow_fraction"] > 0.02, "e = 0.5: > 2 % of the kinetic energy in
 c.check(bn["end"] is None and bn["max_Vperp"] < 5 and bn["max_S"] < 5,
         "e = 0.96: no vortex or cluster flagged")
 c.check(bn["max_flow_fraction"] < 0.005, "e = 0.96: k_min shear flow holds < 0.5 % of the energy")
+# the flag marks the end of the Haff regime: afterwards the gas cools more slowly
+print(f"T_tr above the Haff law of the homogeneous window at the end: e=0.5 "
+      f"{100 * clu['haff_excess_final']:+.1f} %, e=0.96 {100 * ctl['haff_excess_final']:+.1f} %")
+c.check(clu["haff_excess_final"] > 0.3, "e = 0.5: T_tr ends > 30 % above the Haff law of the "
+        "window before the flag (inhomogeneous cooling is slower)")
+c.check(abs(ctl["haff_excess_final"]) < 0.03, "e = 0.96: T_tr stays on its Haff law (< 3 %)")
 c.exit()

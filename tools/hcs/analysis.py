@@ -71,9 +71,14 @@ def analyze(prefix, log_path, fit_fraction_max=None):
         t0_e = kinetics.haff_t0_enskog(en, omega0)
         t0_tr, _, rms_tr = fits.fit_haff_t0(t[win], ttr[win], temp0=float(ttr[0]))
         t0_tr_free, _, _ = fits.fit_haff_t0(t[win], ttr[win])
+        # how far the whole run departs from the Haff law of the homogeneous window: after a
+        # breakdown the inhomogeneous gas cools more slowly (T above the Haff curve)
+        excess = ttr / (ttr[0] * kinetics.haff(t, t0_tr)) - 1.0
         res.update({"t0_enskog": t0_e, "t0_fit_tr": t0_tr, "t0_fit_tr_free": t0_tr_free,
                     "t0_ratio_enskog": t0_tr / t0_e, "haff_rms_tr": rms_tr,
-                    "T_final_over_T0": float(ttr[win][-1] / ttr[0])})
+                    "T_final_over_T0": float(ttr[win][-1] / ttr[0]),
+                    "haff_excess_final": float(excess[-1]),
+                    "haff_excess_max_window": float(np.max(np.abs(excess[win])))})
         if xi > 1.0:
             dc, rms = fits.fit_dc(t[win], ttot[win], en, gsph)
             dc_tr, _ = fits.fit_dc_luding(t[win], ttr[win], en, gsph)

@@ -224,9 +224,12 @@ def fig_run(res, path):
 def fig_modes(runs, path):
     """Breakdown validation: S(k_min), V_perp(k_min) and the flow fraction against collisions
     per particle, for labelled runs [(label, res), ...]."""
-    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    fig, (a, b, c) = plt.subplots(1, 3, figsize=(14, 4))
     for label, res in runs:
         s = _series(res)
+        if res.get("t0_fit_tr"):
+            c.plot(s["coll"], s["Ttr"] / (s["Ttr"][0] * kinetics.haff(s["t"], res["t0_fit_tr"])),
+                   label=label)
         l1, = a.semilogy(s["coll"], s["modes2"], label=f"{label}: V_perp")
         a.semilogy(s["coll"], s["modes1"], ls="--", color=l1.get_color(), label=f"{label}: S")
         b.semilogy(s["coll"], np.maximum(s["modes4"], 1e-8), color=l1.get_color(), label=label)
@@ -241,6 +244,10 @@ def fig_modes(runs, path):
     b.set_xlabel("collisions per particle")
     b.set_ylabel("KE fraction in the k_min shear flow")
     b.legend(fontsize=7)
+    c.axhline(1.0, color="gray", lw=0.8)
+    c.set_xlabel("collisions per particle")
+    c.set_ylabel("T_tr / Haff law of the homogeneous window")
+    c.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
