@@ -43,6 +43,10 @@ def main(argv=None):
     p.add_argument("--log", required=True, help="LAMMPS log file of the run")
     p.add_argument("--plot", help="write a 4-panel figure of the run")
     p.add_argument("--json", help="write all numbers as JSON")
+    p.add_argument("--distributions", help="write the velocity / angular velocity histograms "
+                   "(paper Fig. 6) of the snapshots PREFIX.vel.*")
+    p.add_argument("--times", type=float, nargs="+",
+                   help="with --distributions: use the snapshots nearest to these times (s)")
     a = p.parse_args(argv)
     r = analysis.analyze(a.prefix, a.log)
     print(summary(r))
@@ -50,6 +54,8 @@ def main(argv=None):
         analysis.save(r, a.json)
     if a.plot:
         plots.fig_run(r, a.plot)
+    if a.distributions:
+        plots.fig6_distributions(r, a.distributions, a.times)
     return 0
 
 

@@ -4,7 +4,8 @@
 short rods (xi = 1.25) keep T_tr/T_rot < 1, and it moves towards 1 as e_n -> 1
 (0.88 -> 0.96); long rods (xi = 3) have T_tr/T_rot close to 1, Haff's law in
 tau = alpha* D_c G_sph t holds with |Delta(tau)| < 10 %, no breakdown is flagged, and they
-collide more efficiently than spheres of the same volume (Fig. 3 D_c > 1)."""
+collide more efficiently than spheres of the same volume (Fig. 3 D_c > 1), and the velocity
+and tumbling angular velocity distributions stay Gaussian (kurtosis)."""
 import sys
 
 import _hcs_common as common
@@ -37,6 +38,10 @@ c.check(l88["delta_max_abs"] < 0.10, "xi = 3: |Delta(tau)| < 10 % over the run")
 c.check(l88["tau_end"] > 1.5, "xi = 3: the run reaches tau > 1.5")
 c.check(l88["breakdown"]["end"] is None, "xi = 3: no vortex or cluster flagged")
 c.check(l88["Dc_tr"] > 1.2, "xi = 3: rods cool faster than spheres of equal volume (D_c > 1.2)")
+last = l88["snapshots"][-1]
+c.check(2.5 < last["kurtosis_v"] < 3.5 and 2.5 < last["kurtosis_w"] < 3.5,
+        f"xi = 3: Gaussian velocities and tumbling angular velocities at the end (kurtosis "
+        f"{last['kurtosis_v']:.2f}, {last['kurtosis_w']:.2f}; 3 +- 0.5 is 4 standard errors)")
 sp = max(max(s["axial_spin_fraction"] for s in r["snapshots"]) for r in res.values())
 c.check(sp < 1e-10, f"no spin about the rod axes (axial energy fraction {sp:.1e})")
 c.exit()

@@ -140,11 +140,16 @@ def fig5_dc(results, path):
     plt.close(fig)
 
 
-def fig6_distributions(res, path):
+def fig6_distributions(res, path, times=None):
     """Scaled velocity and tumbling angular velocity distributions of one run at its snapshot
-    times, with the unit Gaussian."""
+    times (the snapshots nearest to `times` in s, if given), with the unit Gaussian."""
     snaps = lammpslog.velocity_snapshots(res["prefix"])
-    if len(snaps) > 4:    # the start and three later times, evenly spread
+    if times:
+        dt0 = res.get("dt") or 0.0
+        pick = sorted({min(range(len(snaps)), key=lambda k: abs(snaps[k][0] * dt0 - tt))
+                       for tt in times})
+        snaps = [snaps[k] for k in pick]
+    elif len(snaps) > 4:    # the start and three later times, evenly spread
         snaps = [snaps[int(round(i * (len(snaps) - 1) / 3))] for i in range(4)]
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
     dt = res.get("dt") or 0.0
