@@ -227,3 +227,14 @@ def main():
 
 if __name__ == "__main__":
     main()
+
+
+def haff_ratio(t, ke0, n, en=EN):
+    """Haff's law T(t)/T(0) for the sphere gas (xi = 1) starting from translational kinetic
+    energy ke0 of n spheres (PHYSICS.md: Enskog frequency with Carnahan-Starling g)."""
+    r, _ = rod_geometry(1.0)
+    vth = math.sqrt(2.0 * ke0 / (3.0 * n * MASS))
+    g = (1.0 - ETA / 2.0) / (1.0 - ETA)**3
+    omega0 = 4.0 * math.sqrt(math.pi) * (ETA / VP) * (2.0 * r)**2 * g * vth
+    t0 = 6.0 / ((1.0 - en**2) * omega0)
+    return 1.0 / (1.0 + t / t0)**2

@@ -29,6 +29,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+import body_pair  # noqa: E402
 import gas  # noqa: E402
 
 # name: (label, input file, data style, xi, per-style variables)
@@ -44,6 +45,7 @@ CASES = {
               {"cn": gas.gamma_n_kg_per_s()}),
 }
 REFS = ("granular", "hookehist")
+SPHERES = ("rod1", "granular", "hookehist")      # l = 0: Haff's law applies
 FAST = [c for c in CASES if c != "body3"]
 
 # Steps per run: each run lasts about a second or more at full speed on one core.
@@ -176,6 +178,8 @@ def summarise(results):
             s["ke"] = statistics.median([r["ke1"] / r["ke0"] for r in ok if "ke0" in r
                                          and r["ke0"] > 0]) if any("ke0" in r for r in ok) \
                 else None
+            if key[2] in SPHERES and ok[0].get("ke0"):
+                s["haff"] = gas.haff_ratio(ok[0]["steps"] * gas.DT, ok[0]["ke0"], ok[0]["natoms"])
             s["pair"] = statistics.median([r.get("pair", 0) for r in ok])
             s["neigh"] = statistics.median([r.get("neigh", 0) for r in ok])
             s["modify"] = statistics.median([r.get("modify", 0) for r in ok])
@@ -207,7 +211,7 @@ def ref_pss(summ, n, ranks):
     return max(v) if v else None
 
 
-def report(args, results, summ, grps, elapsed, machine):
+def report(args, results, summ, grps, elapsed, machine, peer):
     L = []
     intro = open(os.path.join(HERE, "performance_intro.rst")).read()
     L.append(intro.rstrip() + "\n")
@@ -222,7 +226,7 @@ def report(args, results, summ, grps, elapsed, machine):
              "peer) / (particle-steps/s of the case), so 1.5 means 1.5x the cost per "
              "particle-step; *CPU* is LAMMPS's own \"% CPU use\" (below 100 % the core was "
              "shared with other processes); *KE ratio* is the translational kinetic energy at "
-             "the end of the run over that at the start; *nbr/atom* is the half neighbor list "
+             "the end of the run over that at the start, in brackets Haff's law for the spheres (the sphere peers follow it within a few per mille when the run is long enough for collisions to matter); *nbr/atom* is the half neighbor list "
              "length per atom; Pair/Neigh/Modify are the shares of the loop time.\n")
     for title, n, ranks, cases in grps:
         rows = []
@@ -232,16 +236,16 @@ def report(args, results, summ, grps, elapsed, machine):
             if not s:
                 continue
             if not s.get("pss"):
-                rows.append([CASES[c][0], "-", "not run: " + (s["error"] or "?")] + ["-"] * 8)
+                why = re.sub(r"^ERROR: | \(src/.*$", "", s["error"] or "?")
+                rows.append([CASES[c][0], "-", "not run: " + why] + ["-"] * 7)
                 continue
             med, lo, hi = s["pss"]
-            lt = s["steps"] * n / med
             rows.append([CASES[c][0], s["steps"], f"{med:.3e}", f"{lo:.2e} - {hi:.2e}",
                          f"{ref / med:.2f}" if ref else "n/a",
                          f"{s['rss']:.0f}", f"{s['cpu']:.0f}",
-                         fmt(s["ke"], ".4f"), f"{s['nb']:.2f}",
-                         f"{100 * s['pair'] / lt:.0f}/{100 * s['neigh'] / lt:.0f}/"
-                         f"{100 * s['modify'] / lt:.0f}"])
+                         fmt(s["ke"], ".4f") + (f" ({s['haff']:.4f})" if "haff" in s else ""),
+                         f"{s['nb']:.2f}",
+                         f"{s['pair']:.0f}/{s['neigh']:.0f}/{s['modify']:.0f}"])
         L.append(f"{title}\n{'~' * len(title)}\n")
         L.append(table(rows, ["case", "steps", "particle-steps/s", "min - max",
                               "cost vs spheres", "peak RSS MB", "CPU %", "KE ratio",
@@ -277,6 +281,13 @@ def report(args, results, summ, grps, elapsed, machine):
                      "CPU column.\n")
             L.append(table(rows, ["case", "N", "1 rank", "2 ranks", "speed-up",
                                   "CPU % (2 ranks)"]) + "\n")
+    if peer:
+        L.append("BODY rods: two-rod collisions\n~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n")
+        L.append("``bench/body_pair.py``: two xi = 3 BODY rods with the benchmark's contact "
+                 "mapping, approaching at 1 m/s with a 2 mm surface gap. Restitution = "
+                 "(relative velocity after) / (relative velocity before); -1 means the "
+                 "velocities never changed.\n")
+        L.append(table([[a, b] for a, b in peer], ["collision", "result"]) + "\n")
     L.append(targets(summ))
     L.append("Commands\n--------\n")
     L.append("The suite::\n\n    bench/run_bench.py " + " ".join(
@@ -388,7 +399,15 @@ def main():
     summ = summarise(results)
     with open(os.path.join(args.workdir, "results.json"), "w") as f:
         json.dump({"machine": machine, "args": vars(args), "results": results}, f, indent=1)
-    text = report(args, results, summ, grps, elapsed, machine)
+    peer = []
+    if "body3" in {c for _, _, _, cs in grps for c in cs}:
+        try:
+            peer = body_pair.checks(args.lmp, args.workdir)
+        except Exception as e:          # a failed check is reported, not fatal
+            peer = [("two-rod BODY collisions", f"failed: {e}")]
+        for a, b in peer:
+            print(f"  BODY {a}: {b}")
+    text = report(args, results, summ, grps, elapsed, machine, peer)
     os.makedirs(os.path.dirname(args.out), exist_ok=True)
     with open(args.out, "w") as f:
         f.write(text)
