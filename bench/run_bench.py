@@ -49,9 +49,9 @@ SPHERES = ("rod1", "granular", "hookehist")      # l = 0: Haff's law applies
 FAST = [c for c in CASES if c != "body3"]
 
 # Steps per run: each run lasts about a second or more at full speed on one core.
-STEPS = {4096: {"fast": 5000, "body": 1000},
-         32768: {"fast": 500, "body": 100},
-         262144: {"fast": 100, "body": 20}}
+STEPS = {4096: {"fast": 10000, "body": 1000},
+         32768: {"fast": 1000, "body": 100},
+         262144: {"fast": 200, "body": 20}}
 
 
 PATCHED = {}     # case -> binary, for the rods built with bench/patches (--lmp-patched)
