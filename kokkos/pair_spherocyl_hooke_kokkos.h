@@ -1,0 +1,93 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPHEROCYL package for LAMMPS: soft spherocylinders, Kokkos variants.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(spherocyl/hooke/kk,PairSpherocylHookeKokkos<LMPDeviceType>);
+PairStyle(spherocyl/hooke/kk/device,PairSpherocylHookeKokkos<LMPDeviceType>);
+PairStyle(spherocyl/hooke/kk/host,PairSpherocylHookeKokkos<LMPHostType>);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_SPHEROCYL_HOOKE_KOKKOS_H
+#define LMP_PAIR_SPHEROCYL_HOOKE_KOKKOS_H
+
+#include "kokkos_type.h"
+#include "pair_kokkos.h"
+#include "pair_spherocyl_hooke.h"
+
+namespace LAMMPS_NS {
+
+template <class DeviceType> class FixNeighHistoryKokkos;
+
+template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int EVFLAG>
+struct TagPairSpherocylHookeCompute {};
+struct TagPairSpherocylHookeAxes {};
+
+// per type pair, on the device
+struct SpherocylHookeParams {
+  double kn, gfac, kt, gammat, mu;
+};
+
+// pair_style spherocyl/hooke on Kokkos: one thread per owned rod loops over its neighbours and
+// calls the same SpherocylKernel::contact_geometry / hooke_force as the CPU style. Full lists
+// (no atomics, each contact twice) and half lists (atomics on j, each contact once) are both
+// supported for the frictionless case; the tangential history (fix neigh/history/kk) needs a
+// half list with newton off, as gran/hooke/history/kk does.
+template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocylHooke {
+ public:
+  typedef DeviceType device_type;
+  typedef ArrayTypes<DeviceType> AT;
+  typedef EV_FLOAT value_type;
+
+  PairSpherocylHookeKokkos(class LAMMPS *);
+  ~PairSpherocylHookeKokkos() override;
+  void compute(int, int) override;
+  void init_style() override;
+  double init_one(int, int) override;
+
+  template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int EVFLAG>
+  KOKKOS_INLINE_FUNCTION void
+  operator()(TagPairSpherocylHookeCompute<NEIGHFLAG, NEWTON_PAIR, HISTORY, EVFLAG>, const int,
+             EV_FLOAT &) const;
+  template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int EVFLAG>
+  KOKKOS_INLINE_FUNCTION void
+  operator()(TagPairSpherocylHookeCompute<NEIGHFLAG, NEWTON_PAIR, HISTORY, EVFLAG>,
+             const int) const;
+  KOKKOS_INLINE_FUNCTION void operator()(TagPairSpherocylHookeAxes, const int) const;
+
+ protected:
+  typename AT::t_x_array_randomread x;
+  typename AT::t_v_array_randomread v, omega;
+  typename AT::t_f_array f, torque;
+  typename AT::t_int_1d_randomread type;
+  typename AT::t_float_1d_randomread rmass, radius, length;
+  typename AT::t_mu_array_randomread quat;
+  typename AT::t_x_array d_axis;    // space-frame rod axes of owned and ghost atoms
+
+  typename AT::t_neighbors_2d d_neighbors;
+  typename AT::t_int_1d_randomread d_ilist;
+  typename AT::t_int_1d_randomread d_numneigh;
+  typename AT::t_int_2d d_firsttouch;
+  typename AT::t_float_2d d_firstshear;
+
+  Kokkos::DualView<SpherocylHookeParams **, Kokkos::LayoutRight, DeviceType> k_params;
+  typename Kokkos::DualView<SpherocylHookeParams **, Kokkos::LayoutRight,
+                            DeviceType>::t_dev d_params;
+
+  int neighflag, newton_pair_kk, nlocal, nall, update_history_kk, damping_effective;
+  int limit_damping_kk;
+  double dt_kk, special_lj_kk[4];
+  FixNeighHistoryKokkos<DeviceType> *fix_historyKK;
+
+  template <int NEIGHFLAG, int HISTORY, int EVFLAG> void launch(int inum, EV_FLOAT &ev);
+  template <int NEIGHFLAG, int NEWTON_PAIR>
+  KOKKOS_INLINE_FUNCTION void tally(EV_FLOAT &ev, int j, double energy, const double fo[3],
+                                    const double del[3]) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

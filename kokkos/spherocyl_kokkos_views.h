@@ -1,0 +1,57 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPHEROCYL package for LAMMPS: soft spherocylinders, Kokkos variants.
+------------------------------------------------------------------------- */
+
+// Read-only views of what the rotation of a spherocylinder needs, for the computes.
+
+#ifndef LMP_SPHEROCYL_KOKKOS_VIEWS_H
+#define LMP_SPHEROCYL_KOKKOS_VIEWS_H
+
+#include "atom_kokkos.h"
+#include "atom_vec_spherocyl_kokkos.h"
+#include "error.h"
+#include "kokkos_type.h"
+#include "spherocyl_kokkos_masks.h"
+
+namespace LAMMPS_NS {
+
+static constexpr unsigned int SPHEROCYL_ROTATION_READ = MASK_MASK | V_MASK | OMEGA_MASK |
+    RMASS_MASK | RADIUS_MASK | SPHEROCYL_LENGTH_MASK | SPHEROCYL_QUAT_MASK;
+
+template <class DeviceType> struct SpherocylRotationViews {
+  using AT = ArrayTypes<DeviceType>;
+  typename AT::t_int_1d_randomread mask;
+  typename AT::t_v_array_randomread v, omega;
+  typename AT::t_float_1d_randomread rmass, radius, length;
+  typename AT::t_mu_array_randomread quat;
+
+  // syncs the fields to DeviceType's memory space first
+  SpherocylRotationViews(AtomKokkos *a, Error *error, const char *style)
+  {
+    auto avec = dynamic_cast<AtomVecSpherocylKokkos *>(a->avec);
+    if (!avec)
+      error->all(FLERR, "{} requires atom style spherocyl/kk (atom style is {})", style,
+                 a->atom_style);
+    a->sync(ExecutionSpaceFromDevice<DeviceType>::space, SPHEROCYL_ROTATION_READ);
+    mask = a->k_mask.template view<DeviceType>();
+    v = a->k_v.template view<DeviceType>();
+    omega = a->k_omega.template view<DeviceType>();
+    rmass = a->k_rmass.template view<DeviceType>();
+    radius = a->k_radius.template view<DeviceType>();
+    length = avec->k_length.template view<DeviceType>();
+    quat = avec->k_quat.template view<DeviceType>();
+  }
+
+  KOKKOS_INLINE_FUNCTION void quat_of(int i, double q[4]) const
+  {
+    for (int k = 0; k < 4; k++) q[k] = quat(i, k);
+  }
+  KOKKOS_INLINE_FUNCTION void omega_of(int i, double w[3]) const
+  {
+    for (int k = 0; k < 3; k++) w[k] = omega(i, k);
+  }
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
