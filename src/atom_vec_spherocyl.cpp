@@ -64,6 +64,10 @@ void AtomVecSpherocyl::register_length_field()
 void AtomVecSpherocyl::process_args(int narg, char ** /*arg*/)
 {
   if (narg != 0) error->all(FLERR, "Illegal atom_style spherocyl command: it takes no arguments");
+  // as a hybrid sub-style this object is deleted before the hybrid frees its merged fields,
+  // which hold the address of our member `length` (use after free at exit): refuse it
+  if (atom->avec != this)
+    error->all(FLERR, "Atom style spherocyl cannot be a sub-style of atom style hybrid");
   setup_fields();
 }
 
