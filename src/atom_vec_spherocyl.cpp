@@ -115,7 +115,7 @@ void AtomVecSpherocyl::data_atom_post(int ilocal)
   const double qnorm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   if (!(qnorm > 0.0) || !std::isfinite(qnorm))
     error->one(FLERR, "Invalid quaternion {} {} {} {} in Atoms section of data file: "
-               "must be non-zero", q[0], q[1], q[2], q[3]);
+               "must be non-zero with a finite norm (norm = {})", q[0], q[1], q[2], q[3], qnorm);
   for (int k = 0; k < 4; k++) q[k] /= qnorm;
 
   set_shape(ilocal, diameter, len, rho);

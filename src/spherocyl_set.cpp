@@ -63,7 +63,10 @@ void SpherocylSet::command(int narg, char **arg)
         qgiven[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
         norm += qgiven[k] * qgiven[k];
       }
-      if (!(norm > 0.0)) error->all(FLERR, "spherocyl/set quat must be non-zero");
+      // an overflowing norm (inf) would store a zero quaternion
+      if (!(norm > 0.0) || !std::isfinite(norm))
+        error->all(FLERR, "spherocyl/set quat must be non-zero with a finite norm (norm^2 = {})",
+                   norm);
       norm = std::sqrt(norm);
       for (double &q : qgiven) q /= norm;
       orient = GIVEN;
@@ -74,7 +77,8 @@ void SpherocylSet::command(int narg, char **arg)
       double a[3];
       for (int k = 0; k < 3; k++) a[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
       const double na = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-      if (!(na > 0.0)) error->all(FLERR, "spherocyl/set axis must be non-zero");
+      if (!(na > 0.0) || !std::isfinite(na))
+        error->all(FLERR, "spherocyl/set axis must be non-zero with a finite norm (norm = {})", na);
       for (double &ak : a) ak /= na;
       // q = (1 + z.a, z x a) normalised; z x a = (-a_y, a_x, 0)
       double q[4] = {1.0 + a[2], -a[1], a[0], 0.0};

@@ -104,6 +104,11 @@ TEST(BadInput, SetOutOfRange)
   EXPECT_HAS(err_after_box("spherocyl/set all quat/random 0"),
              "spherocyl/set quat/random seed 0 must be > 0");
   EXPECT_HAS(err_after_box("spherocyl/set all length 1e400"), "out of range");
+  // norms that overflow: these used to store the zero quaternion, or the axis z, silently
+  EXPECT_HAS(err_after_box("spherocyl/set all quat 1e200 0 0 0"),
+             "spherocyl/set quat must be non-zero with a finite norm (norm^2 = inf)");
+  EXPECT_HAS(err_after_box("spherocyl/set all axis 1e200 1e200 0"),
+             "spherocyl/set axis must be non-zero with a finite norm (norm = inf)");
 }
 
 TEST(BadInput, SetLeavesAtomsUnchangedOnError)
@@ -137,6 +142,8 @@ TEST(BadInput, AtomStyleHybridRefused)
 TEST(BadInput, DataFileValues)
 {
   EXPECT_HAS(err_of_data("1 1 0.02 0.04 -2600 0 0 0 1 0 0 0"), "Invalid density -2600");
+  EXPECT_HAS(err_of_data("1 1 0.02 0.04 2600 0 0 0 1e200 1e200 0 0"),
+             "must be non-zero with a finite norm (norm = inf)");
   EXPECT_HAS(err_of_data("1 1 0.02 0.04 2600 0 0 0 1 0 0 q"),
              "Expected floating point parameter instead of 'q'");
   EXPECT_HAS(err_of_data("1 1 0.02 0.04 2600 0 0 0 nan 0 0 0"),
