@@ -7,6 +7,7 @@
 #include "atom.h"
 #include "atom_vec_spherocyl.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_dummy.h"
 #include "fix_neigh_history.h"
@@ -398,6 +399,7 @@ void PairSpherocylHooke::init_style()
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair style spherocyl/hooke requires ghost atoms store velocity: "
                "use comm_modify vel yes");
+  if (domain->dimension != 3) error->all(FLERR, "Pair style spherocyl/hooke requires a 3d simulation");
 
   use_history = 0;
   for (int i = 1; i <= atom->ntypes; i++)
@@ -409,6 +411,13 @@ void PairSpherocylHooke::init_style()
   else neighbor->add_request(this, NeighConst::REQ_DEFAULT);
 
   dt = update->dt;
+
+  // the friction history lives in one fix with a fixed ID
+  // pair_match() returns the only instance for any nsub, so two differ only if there are two
+  Pair *first = force->pair_match("^spherocyl/hooke", 0, 1);
+  if (use_history && first != force->pair_match("^spherocyl/hooke", 0, 2))
+    error->all(FLERR, "Pair style spherocyl/hooke with friction (kt > 0) can be used only once "
+               "in pair_style hybrid");
 
   if (use_history && !fix_history) {
     auto fix = modify->get_fix_by_id(HISTORY_ID);
@@ -432,6 +441,33 @@ void PairSpherocylHooke::init_style()
   for (int i = 0; i < atom->nlocal; i++)
     local[type[i]] = MAX(local[type[i]], 0.5 * length[i] + radius[i]);
   MPI_Allreduce(local.data(), extent_type, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  check_rods_fit_box();
+}
+
+/* ----------------------------------------------------------------------
+   a rod as long as a periodic box edge (l + 2r >= distance between the box faces) would touch
+   its own periodic image
+------------------------------------------------------------------------- */
+
+void PairSpherocylHooke::check_rods_fit_box()
+{
+  double longest = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++) longest = MAX(longest, 2.0 * extent_type[i]);
+  const double *h = domain->h;
+  // distances between opposite faces: V / |b x c|, V / |c x a|, V / |a x b|
+  const double a[3] = {h[0], 0.0, 0.0}, b[3] = {h[5], h[1], 0.0}, c[3] = {h[4], h[3], h[2]};
+  const double *edges[3][2] = {{b, c}, {c, a}, {a, b}};
+  const double vol = h[0] * h[1] * h[2];
+  for (int d = 0; d < 3; d++) {
+    if (!domain->periodicity[d]) continue;
+    double n[3];
+    SpherocylKernel::cross3(edges[d][0], edges[d][1], n);
+    const double gap = vol / std::sqrt(SpherocylKernel::dot3(n, n));
+    if (longest >= gap)
+      error->all(FLERR, "Pair style spherocyl/hooke: a rod of length l + 2r = {} does not fit "
+                 "the periodic box ({} between the faces normal to dimension {}); it would "
+                 "touch its own image", longest, gap, d + 1);
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -45,6 +45,7 @@ class PairSpherocylHooke : public Pair {
   enum { DAMP_REDUCED = 0, DAMP_EFFECTIVE = 1 };
 
  protected:
+  void check_rods_fit_box();
   // per type pair: kn, en, kt, gammat, mu; gfac = gamma_n / sqrt(kn m) from en
   double **kn, **en, **kt, **gammat, **mu, **gfac, **cut;
   double *extent_type;    // max (length/2 + radius) of the atoms of each type

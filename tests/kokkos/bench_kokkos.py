@@ -59,8 +59,12 @@ def main():
     os.makedirs(a.workdir, exist_ok=True)
     here = os.path.dirname(os.path.abspath(__file__))
     shutil.copy(os.path.join(here, 'in.kk_gas'), os.path.join(a.workdir, 'in.kk_gas'))
-    base = subprocess.run(['nvidia-smi', '--query-gpu=memory.used', '--format=csv,noheader,nounits'],
-                          capture_output=True, text=True).stdout.strip()
+    try:
+        base = subprocess.run(['nvidia-smi', '--query-gpu=memory.used',
+                               '--format=csv,noheader,nounits'],
+                              capture_output=True, text=True).stdout.strip()
+    except OSError:
+        base = 'n/a (no nvidia-smi)'
     print(f'GPU memory in use before the runs: {base} MiB')
     print(f'{"style":7s} {"neigh":5s} {"N":>9s} {"steps":>6s} {"loop s":>9s} '
           f'{"ms/step":>9s} {"particle-steps/s":>17s} {"peak MiB":>9s}')

@@ -207,6 +207,36 @@ TEST(BadInput, PairCoeffsMissingAtRun)
 
 // ---------------------------------------------------------------- fix nve/fincham
 
+TEST(BadInput, PairRodLongerThanPeriodicBox)
+{
+  Lammps l;
+  rod_box(l, {"spherocyl/set all length 2.0", "pair_style spherocyl/hooke",
+              "pair_coeff * * kn 1e5 en 0.9"});
+  EXPECT_HAS(l.error_of("run 0"), "does not fit the periodic box (2 between the faces normal");
+}
+
+TEST(BadInput, PairFrictionOnlyOnceInHybrid)
+{
+  Lammps l;
+  l.cmds({"units si", "atom_style spherocyl", "comm_modify vel yes",
+          "region b block -1 1 -1 1 -1 1", "create_box 2 b", "create_atoms 1 single 0 0 0",
+          "create_atoms 2 single 0.5 0 0", "spherocyl/set all diameter 0.1 length 0.2 density 1000",
+          "pair_style hybrid spherocyl/hooke spherocyl/hooke",
+          "pair_coeff * * spherocyl/hooke 1 kn 1e5 en 0.9 kt 1e4 mu 0.5",
+          "pair_coeff 2 2 spherocyl/hooke 2 kn 1e5 en 0.9"});
+  EXPECT_HAS(l.error_of("run 0"), "with friction (kt > 0) can be used only once");
+}
+
+TEST(BadInput, PairNeeds3d)
+{
+  Lammps l;
+  EXPECT_HAS(l.error_of({"units si", "dimension 2", "atom_style spherocyl", "comm_modify vel yes",
+                         "region b block -1 1 -1 1 -0.5 0.5", "create_box 1 b",
+                         "create_atoms 1 single 0 0 0", "pair_style spherocyl/hooke",
+                         "pair_coeff * * kn 1e5 en 0.9", "run 0"}),
+             "requires a 3d simulation");
+}
+
 TEST(BadInput, FixNeeds3d)
 {
   Lammps l;
