@@ -44,6 +44,7 @@ CASES = {
     "body3": ("LAMMPS BODY rods xi=3", "in.body_rods", "body", 3.0,
               {"cn": gas.gamma_n_kg_per_s()}),
 }
+MPI_STEPS = 0.3   # 2-rank runs are shorter: they are slow whenever the 2 cores are shared
 REFS = ("granular", "hookehist")
 SPHERES = ("rod1", "granular", "hookehist")      # l = 0: Haff's law applies
 FAST = [c for c in CASES if c != "body3"]
@@ -77,8 +78,9 @@ def groups(args):
     g = [("N=4096, 1 rank", 4096, 1, list(CASES)),
          ("N=32768, 1 rank", 32768, 1, list(CASES))]
     if not args.no_mpi:
-        g.append(("N=4096, 2 ranks", 4096, 2, list(CASES)))
-        g.append(("N=32768, 2 ranks", 32768, 2, list(CASES)))
+        mpi = [c for c in ("rod1", "rod3", "rod1p", "rod3p", "granular", "body3") if c in CASES]
+        g.append(("N=4096, 2 ranks", 4096, 2, mpi))
+        g.append(("N=32768, 2 ranks", 32768, 2, mpi))
     if not args.no_large:
         big = ["rod1", "rod3", "rod1p", "rod3p", "granular", "hookehist", "body3"]
         g.append(("N=262144, 1 rank", 262144, 1, [c for c in big if c in CASES]))
@@ -109,7 +111,10 @@ def command(args, case, n, ranks, steps, data, log):
     if ranks == 1:
         pre = ["taskset", "-c", str(args.core)]
     else:
-        pre = [args.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)]
+        # waiting ranks yield the core: on a machine shared with other work a spinning rank
+        # would otherwise stall its partner whenever the scheduler takes one of the cores
+        pre = [args.mpirun, "--allow-run-as-root", "--oversubscribe", "--bind-to", "none",
+               "--mca", "mpi_yield_when_idle", "1", "-np", str(ranks)]
     return ["/usr/bin/time", "-v"] + pre + lmp
 
 
@@ -154,7 +159,7 @@ def parse(log, stderr):
 def run_one(args, case, n, ranks, rep):
     label, infile, style, xi, extra = CASES[case]
     kind = "body" if case == "body3" else "fast"
-    steps = max(1, int(STEPS[n][kind] * args.steps_scale))
+    steps = max(1, int(STEPS[n][kind] * args.steps_scale * (MPI_STEPS if ranks > 1 else 1)))
     data = data_file(args, style, n, xi)
     log = os.path.join(args.workdir, f"log.{case}.N{n}.np{ranks}.r{rep}")
     cmd = command(args, case, n, ranks, steps, data, log)
