@@ -46,7 +46,7 @@ CASES = {
 }
 MPI_STEPS = 0.3   # 2-rank runs are shorter: they are slow whenever the 2 cores are shared
 REFS = ("granular", "hookehist")
-SPHERES = ("rod1", "granular", "hookehist")      # l = 0: Haff's law applies
+SPHERES = ("rod1", "rod1p", "granular", "hookehist")    # l = 0: Haff's law applies
 FAST = [c for c in CASES if c != "body3"]
 
 # Steps per run: each run lasts about a second or more at full speed on one core.
@@ -82,7 +82,7 @@ def groups(args):
         g.append(("N=4096, 2 ranks", 4096, 2, mpi))
         g.append(("N=32768, 2 ranks", 32768, 2, mpi))
     if not args.no_large:
-        big = ["rod1", "rod3", "rod1p", "rod3p", "granular", "hookehist", "body3"]
+        big = ["rod1", "rod3", "rod1p", "rod3p", "granular", "body3"]
         g.append(("N=262144, 1 rank", 262144, 1, [c for c in big if c in CASES]))
     if args.only:
         keep = set(args.only.split(","))
