@@ -79,8 +79,9 @@ def groups(args):
          ("N=32768, 1 rank", 32768, 1, list(CASES))]
     if not args.no_mpi:
         mpi = [c for c in ("rod1", "rod3", "rod1p", "rod3p", "granular", "body3") if c in CASES]
-        g.append(("N=4096, 2 ranks", 4096, 2, mpi))
-        g.append(("N=32768, 2 ranks", 32768, 2, mpi))
+        # 1 and 2 ranks interleaved in one group, so both see the same machine
+        g.append(("N=4096, 1 and 2 ranks", 4096, (1, 2), mpi))
+        g.append(("N=32768, 1 and 2 ranks", 32768, (1, 2), mpi))
     if not args.no_large:
         big = ["rod1", "rod3", "rod1p", "rod3p", "granular", "body3"]
         g.append(("N=262144, 1 rank", 262144, 1, [c for c in big if c in CASES]))
@@ -156,19 +157,20 @@ def parse(log, stderr):
     return out
 
 
-def run_one(args, case, n, ranks, rep):
+def run_one(args, case, n, ranks, rep, mpi_set=False):
     label, infile, style, xi, extra = CASES[case]
     kind = "body" if case == "body3" else "fast"
-    steps = max(1, int(STEPS[n][kind] * args.steps_scale * (MPI_STEPS if ranks > 1 else 1)))
+    steps = max(1, int(STEPS[n][kind] * args.steps_scale * (MPI_STEPS if mpi_set else 1)))
     data = data_file(args, style, n, xi)
-    log = os.path.join(args.workdir, f"log.{case}.N{n}.np{ranks}.r{rep}")
+    tag = "mpi." if mpi_set else ""
+    log = os.path.join(args.workdir, f"log.{tag}{case}.N{n}.np{ranks}.r{rep}")
     cmd = command(args, case, n, ranks, steps, data, log)
     load0 = os.getloadavg()[0]
     t0 = time.time()
     p = subprocess.run(cmd, cwd=HERE, capture_output=True, text=True)
     res = parse(log, p.stderr)
     res.update(case=case, n=n, ranks=ranks, rep=rep, rc=p.returncode, wall=time.time() - t0,
-               load=load0, cmd=cmd)
+               load=load0, cmd=cmd, set="mpi" if mpi_set else "")
     if p.returncode != 0 and "error" not in res:
         res["error"] = (p.stderr.strip().splitlines() or ["exit %d" % p.returncode])[-1][:200]
     if "loop" in res:
@@ -188,7 +190,8 @@ def summarise(results):
     """{(n, ranks, case): dict of medians, min, max, rss, cpu, ...}."""
     out = {}
     for r in results:
-        out.setdefault((r["n"], r["ranks"], r["case"]), []).append(r)
+        key = (r["n"], r["ranks"], r["case"])
+        out.setdefault(("mpi",) + key if r.get("set") == "mpi" else key, []).append(r)
     summ = {}
     for key, rs in out.items():
         ok = [r for r in rs if "pss" in r]
@@ -202,7 +205,7 @@ def summarise(results):
             s["ke"] = statistics.median([r["ke1"] / r["ke0"] for r in ok if "ke0" in r
                                          and r["ke0"] > 0]) if any("ke0" in r for r in ok) \
                 else None
-            if key[2] in SPHERES and ok[0].get("ke0"):
+            if key[-1] in SPHERES and ok[0].get("ke0"):
                 s["haff"] = gas.haff_ratio(ok[0]["steps"] * gas.DT, ok[0]["ke0"], ok[0]["natoms"])
             s["pair"] = statistics.median([r.get("pair", 0) for r in ok])
             s["neigh"] = statistics.median([r.get("neigh", 0) for r in ok])
@@ -229,9 +232,10 @@ def table(rows, header):
     return "\n".join(out)
 
 
-def ref_pss(summ, n, ranks):
+def ref_pss(summ, n, ranks, pre=()):
     """Particle-steps/s of the faster LAMMPS sphere peer (the stricter reference)."""
-    v = [summ[(n, ranks, c)]["pss"][0] for c in REFS if summ.get((n, ranks, c), {}).get("pss")]
+    v = [summ[pre + (n, ranks, c)]["pss"][0] for c in REFS
+         if summ.get(pre + (n, ranks, c), {}).get("pss")]
     return max(v) if v else None
 
 
@@ -254,9 +258,12 @@ def report(args, results, summ, grps, elapsed, machine, peer):
              "length per atom; Pair/Neigh/Modify are the shares of the loop time.\n")
     for title, n, ranks, cases in grps:
         rows = []
-        ref = ref_pss(summ, n, ranks)
+        pre = ("mpi",) if isinstance(ranks, tuple) else ()
+        if pre:                          # the table shows the 2-rank runs of the group
+            title, ranks = f"N={n}, 2 ranks", 2
+        ref = ref_pss(summ, n, ranks, pre)
         for c in cases:
-            s = summ.get((n, ranks, c))
+            s = summ.get(pre + (n, ranks, c))
             if not s:
                 continue
             if not s.get("pss"):
@@ -275,7 +282,7 @@ def report(args, results, summ, grps, elapsed, machine, peer):
                               "cost vs spheres", "peak RSS MB", "CPU %", "KE ratio",
                               "nbr/atom", "Pair/Neigh/Modify %"]) + "\n")
     # cost versus N
-    ns = sorted({n for _, n, p, _ in grps if p == 1})
+    ns = sorted({n for _, n, p, _ in grps if p == 1})   # the 1-rank groups
     if len(ns) > 1:
         rows = []
         for c in CASES:
@@ -290,21 +297,25 @@ def report(args, results, summ, grps, elapsed, machine, peer):
                  "the smallest N (1.00 = perfectly linear cost in N).\n")
         L.append(table(rows, ["case"] + [f"N={n}" for n in ns]) + "\n")
     # MPI
-    mp = [(n, c) for _, n, p, cs in grps if p == 2 for c in cs]
+    mp = [(n, c) for _, n, p, cs in grps if isinstance(p, tuple) for c in cs]
     if mp:
         rows = []
         for n, c in mp:
-            s1, s2 = summ.get((n, 1, c), {}), summ.get((n, 2, c), {})
+            s1, s2 = summ.get(("mpi", n, 1, c), {}), summ.get(("mpi", n, 2, c), {})
             if s1.get("pss") and s2.get("pss"):
-                rows.append([CASES[c][0], n, f"{s1['pss'][0]:.3e}", f"{s2['pss'][0]:.3e}",
-                             f"{s2['pss'][0] / s1['pss'][0]:.2f}", f"{s2['cpu']:.0f}"])
+                rows.append([CASES[c][0], n, s1["steps"], f"{s1['pss'][0]:.3e}",
+                             f"{s2['pss'][0]:.3e}", f"{s2['pss'][0] / s1['pss'][0]:.2f}",
+                             f"{s1['cpu']:.0f}", f"{s2['cpu']:.0f}", f"{s1['rss']:.0f}",
+                             f"{s2['rss']:.0f}"])
         if rows:
             L.append("MPI: 1 versus 2 ranks\n~~~~~~~~~~~~~~~~~~~~~\n")
-            L.append("Speed-up = particle-steps/s with 2 ranks over 1 rank (2.00 is ideal). "
-                     "The machine has 2 cores, shared with other work while this ran; see the "
-                     "CPU column.\n")
-            L.append(table(rows, ["case", "N", "1 rank", "2 ranks", "speed-up",
-                                  "CPU % (2 ranks)"]) + "\n")
+            L.append("1-rank and 2-rank runs of one case interleaved in the same group (same "
+                     "steps). Speed-up = particle-steps/s with 2 ranks over 1 rank (2.00 is "
+                     "ideal); the 2 ranks use both cores of the machine, which other work "
+                     "shares (CPU columns: LAMMPS's % CPU use of rank 0). Peak RSS of the "
+                     "largest rank.\n")
+            L.append(table(rows, ["case", "N", "steps", "1 rank", "2 ranks", "speed-up",
+                                  "CPU % 1", "CPU % 2", "RSS MB 1", "RSS MB 2"]) + "\n")
     if peer:
         L.append("BODY rods: two-rod collisions\n~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n")
         L.append("``bench/body_pair.py``: two xi = 3 BODY rods with the benchmark's contact "
@@ -416,11 +427,12 @@ def main():
         for c in cases:
             data_file(args, CASES[c][2], n, CASES[c][3])
         for rep in range(args.reps):            # interleaved: A B C ... A B C ...
-            for c in cases:
-                r = run_one(args, c, n, ranks, rep)
+            for c, p in [(c, p) for c in cases
+                         for p in (ranks if isinstance(ranks, tuple) else (ranks,))]:
+                r = run_one(args, c, n, p, rep, mpi_set=isinstance(ranks, tuple))
                 results.append(r)
                 if "pss" in r:
-                    print(f"  {c:10s} rep {rep}: {r['pss']:.3e} particle-steps/s  "
+                    print(f"  {c:10s} np {p} rep {rep}: {r['pss']:.3e} particle-steps/s  "
                           f"loop {r['loop']:.3f} s  CPU {r.get('cpu', 0):.0f}%  "
                           f"RSS {r.get('rss_mb', 0):.0f} MB  KE {r.get('ke1', 0) / max(r.get('ke0', 1), 1e-300):.4f}",
                           flush=True)
