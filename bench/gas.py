@@ -9,8 +9,14 @@ orientations and velocities. Only the file format differs:
 """
 
 import math
+import sys
+import os
 
 import numpy as np
+
+# the segment-distance and axis helpers of the HCS tools (tools/hcs/datafile.py)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from hcs.datafile import quat_to_axis, segment_distance  # noqa: E402
 
 # Material and state of the study (PHYSICS.md).
 ETA = 0.045                    # packing fraction
@@ -49,34 +55,6 @@ def rod_inertia(r, l):
 
 def box_length(n):
     return (n * VP / ETA)**(1.0 / 3.0)
-
-
-def quat_to_axis(q):
-    """Body z axis in the space frame for quaternions q[:, (w, i, j, k)]."""
-    w, x, y, z = q.T
-    return np.stack([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)], axis=1)
-
-
-def segment_distance(p1, d1, p2, d2):
-    """Closest distance between segments p1 + s d1 and p2 + t d2, s, t in [0, 1]
-    (Ericson, Real-Time Collision Detection 5.1.9), vectorised over rows."""
-    r = p1 - p2
-    a = np.einsum("ij,ij->i", d1, d1)
-    e = np.einsum("ij,ij->i", d2, d2)
-    f = np.einsum("ij,ij->i", d2, r)
-    c = np.einsum("ij,ij->i", d1, r)
-    b = np.einsum("ij,ij->i", d1, d2)
-    denom = a * e - b * b
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s = np.where(denom > 1e-300, np.clip((b * f - c * e) / denom, 0, 1), 0.0)
-        t = np.where(e > 1e-300, (b * s + f) / e, 0.0)
-        s = np.where(t < 0, np.where(a > 1e-300, np.clip(-c / a, 0, 1), 0.0), s)
-        s = np.where(t > 1, np.where(a > 1e-300, np.clip((b - c) / a, 0, 1), 0.0), s)
-        # a point against a segment (Ericson's e == 0 case)
-        s = np.where(e > 1e-300, s, np.where(a > 1e-300, np.clip(-c / a, 0, 1), 0.0))
-    t = np.clip(t, 0, 1)
-    dv = p1 + s[:, None] * d1 - p2 - t[:, None] * d2
-    return np.sqrt(np.einsum("ij,ij->i", dv, dv))
 
 
 class Gas:
