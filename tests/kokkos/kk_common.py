@@ -1,5 +1,6 @@
 """Helpers of the Kokkos tests: run lmp with and without the /kk styles, read dumps."""
 import os
+import shutil
 import subprocess
 import sys
 
@@ -13,12 +14,33 @@ def kokkos_args(lmp):
         out = subprocess.run([lmp, '-h'], capture_output=True, text=True, timeout=60).stdout
     except (OSError, subprocess.TimeoutExpired):
         return None
-    if 'KOKKOS' not in out:
-        return None
+    # every lmp -h mentions the -kokkos switch; only KOKKOS builds print the package API line
     api = [l for l in out.splitlines() if 'KOKKOS package API' in l]
-    gpu = bool(api) and ('CUDA' in api[0] or 'HIP' in api[0] or 'SYCL' in api[0])
+    if not api:
+        return None
+    gpu = 'CUDA' in api[0] or 'HIP' in api[0] or 'SYCL' in api[0]
     k = ['-k', 'on', 'g', '1'] if gpu else ['-k', 'on', 't', '1']
     return k + ['-sf', 'kk']
+
+
+def start(ap, infile):
+    """Common start of a Kokkos test: adds the shared options to the parser `ap`, parses them,
+    finds the Kokkos flags and copies `infile` (next to this file) into the work directory.
+    Returns (args, kokkos flags), the flags None when lmp has no KOKKOS package."""
+    ap.add_argument('--lmp', required=True)
+    ap.add_argument('--workdir', required=True)
+    ap.add_argument('--mpirun', default=None)
+    ap.add_argument('--kk', default=None, help='override the -k/-sf/-pk arguments')
+    a = ap.parse_args()
+    a.lmp = os.path.abspath(a.lmp)    # lmp runs in the work directory
+    kk = a.kk.split() if a.kk else kokkos_args(a.lmp)
+    if kk is None:
+        print('SKIP: this lmp has no KOKKOS package (build with -D PKG_KOKKOS=on)')
+        return a, None
+    os.makedirs(a.workdir, exist_ok=True)
+    here = os.path.dirname(os.path.abspath(__file__))
+    shutil.copy(os.path.join(here, infile), os.path.join(a.workdir, infile))
+    return a, kk
 
 
 def run(lmp, infile, workdir, log, extra=(), variables=None, timeout=1800):

@@ -5,7 +5,6 @@ CPU run give the same cooling curve E(t)/E(0) of the translational + rotational 
 within the statistical spread of N rods (trajectories decorrelate, the curves must not)."""
 import argparse
 import os
-import shutil
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -20,23 +19,13 @@ def curve(log):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument('--lmp', required=True)
-    ap.add_argument('--workdir', required=True)
-    ap.add_argument('--mpirun', default=None)
     ap.add_argument('--n', type=int, default=14)
     ap.add_argument('--steps', type=int, default=8000)
     ap.add_argument('--vth', type=float, default=20.0)
     ap.add_argument('--tol', type=float, default=0.05)
-    ap.add_argument('--kk', default=None)
-    a = ap.parse_args()
-    kk = a.kk.split() if a.kk else kc.kokkos_args(a.lmp)
+    a, kk = kc.start(ap, 'in.kk_gas')
     if kk is None:
-        print('SKIP: this lmp has no KOKKOS package (build with -D PKG_KOKKOS=on)')
         return kc.SKIP
-
-    os.makedirs(a.workdir, exist_ok=True)
-    here = os.path.dirname(os.path.abspath(__file__))
-    shutil.copy(os.path.join(here, 'in.kk_gas'), os.path.join(a.workdir, 'in.kk_gas'))
     var = {'n': a.n, 'steps': a.steps, 'vth': a.vth, 'thermo': a.steps // 20, 'skin': 0.006}
     kc.run(a.lmp, 'in.kk_gas', a.workdir, 'log.hcs.kk',
            extra=kk + ['-pk', 'kokkos', 'neigh', 'half', 'newton', 'off'], variables=var)

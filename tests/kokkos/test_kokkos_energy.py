@@ -4,7 +4,6 @@
 ke + erotate + pe as well as the CPU run does (the same integrator and contact kernels)."""
 import argparse
 import os
-import shutil
 import subprocess
 import sys
 
@@ -20,21 +19,11 @@ def drift(log):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument('--lmp', required=True)
-    ap.add_argument('--workdir', required=True)
-    ap.add_argument('--mpirun', default=None)
     ap.add_argument('--n', type=int, default=12)
     ap.add_argument('--steps', type=int, default=2000)
-    ap.add_argument('--kk', default=None)
-    a = ap.parse_args()
-    kk = a.kk.split() if a.kk else kc.kokkos_args(a.lmp)
+    a, kk = kc.start(ap, 'in.kk_dense')
     if kk is None:
-        print('SKIP: this lmp has no KOKKOS package (build with -D PKG_KOKKOS=on)')
         return kc.SKIP
-
-    os.makedirs(a.workdir, exist_ok=True)
-    here = os.path.dirname(os.path.abspath(__file__))
-    shutil.copy(os.path.join(here, 'in.kk_dense'), os.path.join(a.workdir, 'in.kk_dense'))
     var = {'n': a.n, 'steps': a.steps, 'en': 1.0, 'out': 'dump.energy'}
     kc.run(a.lmp, 'in.kk_dense', a.workdir, 'log.energy.kk',
            extra=kk + ['-pk', 'kokkos', 'neigh', 'half', 'newton', 'off'], variables=var)

@@ -5,7 +5,6 @@ contacts (frictionless, and with a tangential spring + Coulomb friction): positi
 to the box, v, omega and quaternions relative to each atom's own magnitude."""
 import argparse
 import os
-import shutil
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -14,25 +13,13 @@ import kk_common as kc
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument('--lmp', required=True)
-    ap.add_argument('--workdir', required=True)
-    ap.add_argument('--mpirun', default=None)
     ap.add_argument('--n', type=int, default=12)
     ap.add_argument('--steps', type=int, default=200)
     ap.add_argument('--tol', type=float, default=1e-9)
-    ap.add_argument('--kk', default=None, help='override the -k/-sf/-pk arguments')
-    a = ap.parse_args()
-
-    kk = a.kk.split() if a.kk else kc.kokkos_args(a.lmp)
+    a, kk = kc.start(ap, 'in.kk_dense')
     if kk is None:
-        print('SKIP: this lmp has no KOKKOS package (build with -D PKG_KOKKOS=on)')
         return kc.SKIP
     import numpy as np
-
-    os.makedirs(a.workdir, exist_ok=True)
-    here = os.path.dirname(os.path.abspath(__file__))
-    infile = os.path.join(a.workdir, 'in.kk_dense')
-    shutil.copy(os.path.join(here, 'in.kk_dense'), infile)
 
     ok = True
     for case, extra in (('frictionless', {'kt': 0.0, 'mu': 0.0}),
