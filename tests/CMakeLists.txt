@@ -9,7 +9,7 @@ file(GLOB _unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_
 foreach(_src ${_unit_sources})
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})
-  target_include_directories(${_name} PRIVATE ${SPHEROCYL_DIR}/src)
+  target_include_directories(${_name} PRIVATE ${SPHEROCYL_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/common)
   target_link_libraries(${_name} PRIVATE GTest::gtest_main)
   add_test(NAME unit.${_name} COMMAND ${_name})
   set_tests_properties(unit.${_name} PROPERTIES LABELS unit)
@@ -18,6 +18,7 @@ endforeach()
 # LAMMPS-level tests: gtest programs that drive LAMMPS through its C++ API.
 add_library(spherocyl_testing STATIC lammps/lammps_fixture.cpp)
 target_include_directories(spherocyl_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lammps
+                           ${CMAKE_CURRENT_SOURCE_DIR}/common
                            ${SPHEROCYL_DIR}/src)
 target_link_libraries(spherocyl_testing PUBLIC lammps GTest::gtest)
 target_compile_definitions(spherocyl_testing PUBLIC

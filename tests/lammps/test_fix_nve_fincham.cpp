@@ -4,6 +4,8 @@
 // full-step omega between steps, timestep changes, reset_timestep, run start/stop, errors.
 #include "lammps_fixture.h"
 
+#include "free_top_reference.h"
+
 #include "fix.h"
 #include "modify.h"
 #include "spherocyl_inertia.h"
@@ -17,21 +19,6 @@ using namespace SpherocylTest;
 using namespace SpherocylKernel;
 
 namespace {
-
-void quat_mult(const double a[4], const double b[4], double c[4])
-{
-  c[0] = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
-  c[1] = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
-  c[2] = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
-  c[3] = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
-}
-
-void quat_axis_angle(const double axis[3], double angle, double q[4])
-{
-  const double n = std::sqrt(dot3(axis, axis));
-  q[0] = std::cos(0.5 * angle);
-  for (int k = 0; k < 3; k++) q[k + 1] = std::sin(0.5 * angle) * axis[k] / n;
-}
 
 // Rod of the paper's xi = 3 shape (diameter 2 cm, cylinder 4 cm), density 2600, in SI units.
 constexpr double DIAM = 0.02, LEN = 0.04, RHO = 2600.0;
@@ -47,48 +34,16 @@ void one_rod(Lammps &l, double dt)
           "timestep " + std::to_string(dt)});
 }
 
-// exact free symmetric top: R(t) = Rot(L, |L| t / Ip) R0 Rot(z, phidot t)
-struct ExactTop {
-  double I[3], q0[4], L[3], phidot;
-  ExactTop()
-  {
-    const double m = RHO * volume(0.5 * DIAM, LEN);
-    principal_inertia(m, 0.5 * DIAM, LEN, I);
-    for (int k = 0; k < 4; k++) q0[k] = Q0[k];
-    quat_normalize(q0);
-    double R[3][3], wb[3], Lb[3];
-    quat_to_mat(q0, R);
-    space_to_body(R, WS0, wb);
-    for (int k = 0; k < 3; k++) Lb[k] = I[k] * wb[k];
-    body_to_space(R, Lb, L);
-    phidot = (I[0] - I[2]) / I[0] * wb[2];
-  }
-  void quat(double t, double q[4]) const
-  {
-    double qL[4], qz[4], tmp[4];
-    const double z[3] = {0.0, 0.0, 1.0};
-    quat_axis_angle(L, std::sqrt(dot3(L, L)) / I[0] * t, qL);
-    quat_axis_angle(z, phidot * t, qz);
-    quat_mult(qL, q0, tmp);
-    quat_mult(tmp, qz, q);
-  }
-  void omega(double t, double w[3]) const    // space frame: L / Ip + phidot a
-  {
-    double q[4], a[3];
-    quat(t, q);
-    quat_to_axis(q, a);
-    for (int k = 0; k < 3; k++) w[k] = L[k] / I[0] + phidot * a[k];
-  }
-};
-
-double rot_error(const double *qa, const double *qb)
+// the exact free top of the rod below, from its space-frame omega WS0 at t = 0
+FreeTop exact_top()
 {
-  double Ra[3][3], Rb[3][3], e = 0.0;
-  quat_to_mat(qa, Ra);
-  quat_to_mat(qb, Rb);
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++) e += (Ra[i][j] - Rb[i][j]) * (Ra[i][j] - Rb[i][j]);
-  return std::sqrt(e);
+  double I[3], q0[4], R[3][3], wb[3];
+  principal_inertia(RHO * volume(0.5 * DIAM, LEN), 0.5 * DIAM, LEN, I);
+  for (int k = 0; k < 4; k++) q0[k] = Q0[k];
+  quat_normalize(q0);
+  quat_to_mat(q0, R);
+  space_to_body(R, WS0, wb);
+  return FreeTop(I[0], I[2], q0, wb);
 }
 
 double vec_error(const double *a, const double *b)
@@ -124,7 +79,7 @@ TEST(FixNveFincham, RefusesArguments)
 // The rod axis precesses about L at |L| / I_perp; error falls 4x when dt halves.
 TEST(FixNveFincham, FreeTopIsSecondOrder)
 {
-  ExactTop top;
+  const FreeTop top = exact_top();
   const double T = 1.0;
   double eq[3], ew[3];
   for (int r = 0; r < 3; r++) {
@@ -135,8 +90,8 @@ TEST(FixNveFincham, FreeTopIsSecondOrder)
     const int i = l.index_of(1);
     double qe[4], we[3];
     top.quat(T, qe);
-    top.omega(T, we);
-    eq[r] = rot_error(l.atom()->quat[i], qe);
+    top.omega_space(T, we);
+    eq[r] = rotation_error(l.atom()->quat[i], qe);
     ew[r] = vec_error(l.atom()->omega[i], we) / std::sqrt(dot3(we, we));
   }
   for (int r = 0; r < 2; r++) {
@@ -241,7 +196,7 @@ TEST(FixNveFincham, SpheresMatchNveSphere)
 // (its error stays below that of a run with the larger step only), omega is unchanged at once.
 TEST(FixNveFincham, TimestepChangeKeepsAccuracy)
 {
-  ExactTop top;
+  const FreeTop top = exact_top();
   const double T = 1.0, dt = 1e-3;
   double err_pure, err_mixed, err_fine;
   {
@@ -250,7 +205,7 @@ TEST(FixNveFincham, TimestepChangeKeepsAccuracy)
     l.cmd("run 1000");
     double qe[4];
     top.quat(T, qe);
-    err_pure = rot_error(l.atom()->quat[l.index_of(1)], qe);
+    err_pure = rotation_error(l.atom()->quat[l.index_of(1)], qe);
   }
   {
     Lammps l;
@@ -263,7 +218,7 @@ TEST(FixNveFincham, TimestepChangeKeepsAccuracy)
     l.cmd("run 1000");
     double qe[4];
     top.quat(T, qe);
-    err_mixed = rot_error(l.atom()->quat[l.index_of(1)], qe);
+    err_mixed = rotation_error(l.atom()->quat[l.index_of(1)], qe);
   }
   {
     Lammps l;
@@ -271,7 +226,7 @@ TEST(FixNveFincham, TimestepChangeKeepsAccuracy)
     l.cmd("run 2000");
     double qe[4];
     top.quat(T, qe);
-    err_fine = rot_error(l.atom()->quat[l.index_of(1)], qe);
+    err_fine = rotation_error(l.atom()->quat[l.index_of(1)], qe);
   }
   std::printf("errors: dt %.3e, dt then dt/2 %.3e, dt/2 %.3e\n", err_pure, err_mixed, err_fine);
   EXPECT_LT(err_mixed, err_pure);
@@ -353,7 +308,7 @@ TEST(FixNveFincham, AtomsCreatedLaterStartFromTheirOmega)
 // the errors of runs at the largest and the smallest step.
 TEST(FixNveFincham, FixDtResetDuringRun)
 {
-  ExactTop top;
+  const FreeTop top = exact_top();
   const double m = RHO * volume(0.5 * DIAM, LEN);
   Lammps l;
   one_rod(l, 1e-3);
@@ -364,7 +319,7 @@ TEST(FixNveFincham, FixDtResetDuringRun)
   EXPECT_NEAR(dt_end, 1e-3 / (1.0 + t), 1e-4);
   double qe[4];
   top.quat(t, qe);
-  const double err = rot_error(l.atom()->quat[l.index_of(1)], qe);
+  const double err = rotation_error(l.atom()->quat[l.index_of(1)], qe);
   // the fixed-step errors at t = 1 s are 6.1e-4 (dt 1e-3) and 1.5e-4 (dt 5e-4): C dt^2 t
   const double c = 6.118e-4 / (1e-3 * 1e-3);
   std::printf("dt/reset: t = %.4f s, dt %.3e -> %.3e, error %.3e (fixed steps: %.3e .. %.3e)\n",
