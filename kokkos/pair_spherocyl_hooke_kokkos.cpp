@@ -287,22 +287,9 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
     const SpherocylHookeParams p = d_params(itype, type(j));
     const double mj = rmass(j);
 
-    // damping of this contact, as PairSpherocylHooke::contact_gamma()
-    double gamman = 0.0;
-    if (p.gfac != 0.0) {
-      double m;
-      if (damping_effective) {
-        const double aj[3] = {d_axis(j, 0), d_axis(j, 1), d_axis(j, 2)};
-        double Ii[3], Ij[3];
-        principal_inertia(mi, ri, li, Ii);
-        principal_inertia(mj, rj, lj, Ij);
-        const double ii2[2] = {Ii[0], Ii[2]}, ij2[2] = {Ij[0], Ij[2]};
-        m = effective_mass(g, mi, ai, ii2, mj, aj, ij2);
-      } else {
-        m = reduced_mass(mi, mj);
-      }
-      gamman = normal_damping(p.gfac, p.kn, m);
-    }
+    const double aj[3] = {d_axis(j, 0), d_axis(j, 1), d_axis(j, 2)};
+    const double gamman = contact_damping(damping_effective, p.gfac, p.kn, g, mi, ri, li, ai,
+                                          rmass(j), rj, lj, aj);
 
     ContactParams cp;
     cp.kn = p.kn;
@@ -331,14 +318,7 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
     if (HISTORY && shear)
       for (int k = 0; k < 3; k++) d_firstshear(i, 3 * jj + k) = sh[k];
 
-    if (factor_lj != 1.0) {
-      for (int k = 0; k < 3; k++) {
-        cf.f[k] *= factor_lj;
-        cf.torque_i[k] *= factor_lj;
-        cf.torque_j[k] *= factor_lj;
-      }
-      cf.energy *= factor_lj;
-    }
+    if (factor_lj != 1.0) scale_contact(cf, factor_lj);
 
     for (int k = 0; k < 3; k++) {
       fi[k] += cf.f[k];

@@ -209,14 +209,7 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
       ContactForce cf;
       hooke_force(g, v[i], omega[i], v[j], omega[j], p, shear, cf);
 
-      if (factor_lj != 1.0) {
-        for (int k = 0; k < 3; k++) {
-          cf.f[k] *= factor_lj;
-          cf.torque_i[k] *= factor_lj;
-          cf.torque_j[k] *= factor_lj;
-        }
-        cf.energy *= factor_lj;
-      }
+      if (factor_lj != 1.0) scale_contact(cf, factor_lj);
 
       for (int k = 0; k < 3; k++) {
         f[i][k] += cf.f[k];

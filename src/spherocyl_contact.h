@@ -261,6 +261,17 @@ SPHEROCYL_INLINE void hooke_force(const ContactGeom &g, const double vi[3], cons
   cross3(g.arm_j, fj, out.torque_j);
 }
 
+// Scales a contact by a special-bond factor (force, both torques and the energy).
+SPHEROCYL_INLINE void scale_contact(ContactForce &cf, double factor)
+{
+  for (int k = 0; k < 3; k++) {
+    cf.f[k] *= factor;
+    cf.torque_i[k] *= factor;
+    cf.torque_j[k] *= factor;
+  }
+  cf.energy *= factor;
+}
+
 }    // namespace SpherocylKernel
 
 #endif
