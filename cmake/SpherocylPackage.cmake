@@ -10,6 +10,13 @@ set(LAMMPS_STYLES_DIR ${CMAKE_BINARY_DIR}/lammps/styles)
 file(GLOB SPHEROCYL_SOURCES CONFIGURE_DEPENDS ${SPHEROCYL_SRC_DIR}/[^.]*.cpp)
 RegisterStyles(${SPHEROCYL_SRC_DIR})
 target_sources(lammps PRIVATE ${SPHEROCYL_SOURCES})
+# Our kernels never read errno: without it sqrt vectorises (the Fincham loops). No FMA
+# contraction: the vectorised clones (AVX2, AVX-512) then give the scalar code's results bit
+# for bit, which the integrator's continuation check between runs relies on.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(${SPHEROCYL_SOURCES} TARGET_DIRECTORY lammps
+                              PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
+endif()
 target_include_directories(lammps PUBLIC $<BUILD_INTERFACE:${SPHEROCYL_SRC_DIR}>)
 
 if(PKG_KOKKOS)

@@ -12,11 +12,16 @@
 
 using namespace LAMMPS_NS;
 
+// our own per-atom fields (Atom has none of them)
 static constexpr char LENGTH_FIELD[] = "length";
+static constexpr char DENSITY_FIELD[] = "density";
+static constexpr char FINCHAM_HALF_FIELD[] = "fincham_half";
+static constexpr char FINCHAM_FULL_FIELD[] = "fincham_full";
 
 /* ---------------------------------------------------------------------- */
 
-AtomVecSpherocyl::AtomVecSpherocyl(LAMMPS *lmp) : AtomVec(lmp), length(nullptr)
+AtomVecSpherocyl::AtomVecSpherocyl(LAMMPS *lmp) :
+    AtomVec(lmp), length(nullptr), rho(nullptr), fincham_half(nullptr), fincham_full(nullptr)
 {
   mass_type = PER_ATOM;
   molecular = Atom::ATOMIC;
@@ -24,39 +29,48 @@ AtomVecSpherocyl::AtomVecSpherocyl(LAMMPS *lmp) : AtomVec(lmp), length(nullptr)
   atom->radius_flag = atom->rmass_flag = atom->omega_flag = atom->torque_flag = 1;
   atom->quat_flag = 1;
 
-  register_length_field();
+  register_field(LENGTH_FIELD, &length, Atom::DOUBLE, 0);
+  register_field(DENSITY_FIELD, &rho, Atom::DOUBLE, 0);
+  register_field(FINCHAM_HALF_FIELD, &fincham_half, Atom::DOUBLE, 4);
+  register_field(FINCHAM_FULL_FIELD, &fincham_full, Atom::DOUBLE, 3);
 
   // the pair style needs the full shape and orientation of ghosts;
-  // omega travels with ghost velocities for the contact point velocity
+  // omega travels with ghost velocities for the contact point velocity.
+  // The leap-frog state belongs to owned atoms only: no ghost needs it.
 
-  fields_grow = {"radius", "rmass", "omega", "torque", "quat", LENGTH_FIELD};
-  fields_copy = {"radius", "rmass", "omega", "quat", LENGTH_FIELD};
+  fields_grow = {"radius", "rmass", "omega", "torque", "quat", LENGTH_FIELD, DENSITY_FIELD,
+                 FINCHAM_HALF_FIELD, FINCHAM_FULL_FIELD};
+  fields_copy = {"radius", "rmass", "omega", "quat", LENGTH_FIELD, DENSITY_FIELD,
+                 FINCHAM_HALF_FIELD, FINCHAM_FULL_FIELD};
   fields_comm = {"quat"};
   fields_comm_vel = {"quat", "omega"};
   fields_reverse = {"torque"};
   fields_border = {"radius", "rmass", "quat", LENGTH_FIELD};
   fields_border_vel = {"radius", "rmass", "quat", LENGTH_FIELD, "omega"};
-  fields_exchange = {"radius", "rmass", "omega", "quat", LENGTH_FIELD};
-  fields_restart = {"radius", "rmass", "omega", "quat", LENGTH_FIELD};
-  fields_create = {"radius", "rmass", "omega", "quat", LENGTH_FIELD};
-  fields_data_atom = {"id", "type", "radius", LENGTH_FIELD, "rmass", "x", "quat"};
+  fields_exchange = {"radius", "rmass", "omega", "quat", LENGTH_FIELD, DENSITY_FIELD,
+                     FINCHAM_HALF_FIELD, FINCHAM_FULL_FIELD};
+  fields_restart = {"radius", "rmass", "omega", "quat", LENGTH_FIELD, DENSITY_FIELD,
+                    FINCHAM_HALF_FIELD, FINCHAM_FULL_FIELD};
+  fields_create = {"radius", "rmass", "omega", "quat", LENGTH_FIELD, DENSITY_FIELD,
+                   FINCHAM_HALF_FIELD, FINCHAM_FULL_FIELD};
+  fields_data_atom = {"id", "type", "radius", LENGTH_FIELD, DENSITY_FIELD, "x", "quat"};
   fields_data_vel = {"id", "v", "omega"};
 }
 
 /* ----------------------------------------------------------------------
-   Atom has no rod length: register our own per-atom vector. A second atom_style command
-   deletes the old AtomVec first, so an existing entry is pointed at this instance.
+   Atom has none of our fields: register them. A second atom_style command deletes the old
+   AtomVec first, so an existing entry is pointed at this instance.
 ------------------------------------------------------------------------- */
 
-void AtomVecSpherocyl::register_length_field()
+void AtomVecSpherocyl::register_field(const char *name, void *address, int datatype, int cols)
 {
   for (auto &item : atom->peratom) {
-    if (item.name == LENGTH_FIELD) {
-      item.address = &length;
+    if (item.name == name) {
+      item.address = address;
       return;
     }
   }
-  atom->add_peratom(LENGTH_FIELD, &length, Atom::DOUBLE, 0);
+  atom->add_peratom(name, address, datatype, cols);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -69,6 +83,13 @@ void AtomVecSpherocyl::process_args(int narg, char ** /*arg*/)
   if (atom->avec != this)
     error->all(FLERR, "Atom style spherocyl cannot be a sub-style of atom style hybrid");
   setup_fields();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSpherocyl::init()
+{
+  AtomVec::init();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -87,9 +108,7 @@ void AtomVecSpherocyl::grow_pointers()
 
 void AtomVecSpherocyl::create_atom_post(int ilocal)
 {
-  length[ilocal] = 0.0;
-  radius[ilocal] = 0.5;
-  rmass[ilocal] = SpherocylKernel::volume(0.5, 0.0);
+  set_shape(ilocal, 1.0, 0.0, 1.0);
   quat[ilocal][0] = 1.0;
   quat[ilocal][1] = quat[ilocal][2] = quat[ilocal][3] = 0.0;
 }
@@ -102,14 +121,14 @@ void AtomVecSpherocyl::data_atom_post(int ilocal)
 {
   const double diameter = radius[ilocal];
   const double len = length[ilocal];
-  const double rho = rmass[ilocal];
+  const double density = rho[ilocal];
 
   if (!(diameter > 0.0))
     error->one(FLERR, "Invalid diameter {} in Atoms section of data file: must be > 0", diameter);
   if (!(len >= 0.0))
     error->one(FLERR, "Invalid length {} in Atoms section of data file: must be >= 0", len);
-  if (!(rho > 0.0))
-    error->one(FLERR, "Invalid density {} in Atoms section of data file: must be > 0", rho);
+  if (!(density > 0.0))
+    error->one(FLERR, "Invalid density {} in Atoms section of data file: must be > 0", density);
 
   double *q = quat[ilocal];
   const double qnorm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
@@ -118,26 +137,23 @@ void AtomVecSpherocyl::data_atom_post(int ilocal)
                "must be non-zero with a finite norm (norm = {})", q[0], q[1], q[2], q[3], qnorm);
   for (int k = 0; k < 4; k++) q[k] /= qnorm;
 
-  set_shape(ilocal, diameter, len, rho);
+  set_shape(ilocal, diameter, len, density);
   omega[ilocal][0] = omega[ilocal][1] = omega[ilocal][2] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
-   write_data writes diameter and density, as read
+   write_data writes the diameter, as read
 ------------------------------------------------------------------------- */
 
 void AtomVecSpherocyl::pack_data_pre(int ilocal)
 {
   radius_one = radius[ilocal];
-  rmass_one = rmass[ilocal];
-  rmass[ilocal] = density(ilocal);
   radius[ilocal] = 2.0 * radius_one;
 }
 
 void AtomVecSpherocyl::pack_data_post(int ilocal)
 {
   radius[ilocal] = radius_one;
-  rmass[ilocal] = rmass_one;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -150,16 +166,19 @@ AtomVecSpherocyl *AtomVecSpherocyl::of(Atom *atom)
 
 /* ---------------------------------------------------------------------- */
 
-void AtomVecSpherocyl::set_shape(int i, double diameter, double len, double rho)
+void AtomVecSpherocyl::set_shape(int i, double diameter, double len, double density)
 {
   radius[i] = 0.5 * diameter;
   length[i] = len;
-  rmass[i] = rho * SpherocylKernel::volume(radius[i], len);
+  rho[i] = density;
+  rmass[i] = shape_mass(i);
+  for (int k = 0; k < 4; k++) fincham_half[i][k] = 0.0;    // no leap-frog state
+  for (int k = 0; k < 3; k++) fincham_full[i][k] = 0.0;
 }
 
-double AtomVecSpherocyl::density(int i) const
+double AtomVecSpherocyl::shape_mass(int i) const
 {
-  return rmass[i] / SpherocylKernel::volume(radius[i], length[i]);
+  return rho[i] * SpherocylKernel::volume(radius[i], length[i]);
 }
 
 /* ----------------------------------------------------------------------
@@ -179,7 +198,7 @@ void AtomVecSpherocyl::pack_property_atom(int index, double *buf, int nvalues, i
   const int nlocal = atom->nlocal;
   int n = 0;
   for (int i = 0; i < nlocal; i++) {
-    if (mask[i] & groupbit) buf[n] = (index == 0) ? length[i] : density(i);
+    if (mask[i] & groupbit) buf[n] = (index == 0) ? length[i] : rho[i];
     else buf[n] = 0.0;
     n += nvalues;
   }

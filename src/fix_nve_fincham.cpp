@@ -5,11 +5,20 @@
 // Step order (LAMMPS Verlet): initial_integrate sees forces and torques of time t, the force
 // call evaluates t + dt, final_integrate sees those of t + dt.
 //  initial_integrate: v(t + dt/2) = v(t) + dt/2 f(t)/m; x(t + dt) = x(t) + dt v(t + dt/2);
-//    one Fincham step with M(t): w_b(t + dt/2), q(t + dt); atom->omega = R(q(t + dt)) w_b(t + dt/2)
+//    one Fincham step with M(t): w_b(t + dt/2), q(t + dt); omega = R(q(t + dt)) w_b(t + dt/2),
 //    so that the dashpot of the force call sees the half-step w, as it sees v(t + dt/2).
 //  final_integrate: v(t + dt) = v(t + dt/2) + dt/2 f(t + dt)/m; w_b(t + dt) from Eqs. 10-12
-//    with M(t + dt); atom->omega = R(q(t + dt)) w_b(t + dt): computes and dumps see full steps.
-// The full-step w_b(t + dt) is exactly the w(t) that Eqs. 10-12 give at the next step.
+//    with M(t + dt); omega = R(q(t + dt)) w_b(t + dt): computes and dumps see full steps.
+//
+// The leap-frog state lives in the atom style (AtomVecSpherocyl::fincham_half/fincham_full).
+// One rule decides whether it holds (doc/fix_nve_fincham.rst): at the start of a run the state
+// of an atom continues if omega and the quaternion are bit for bit what the integrator left
+// (R(q) fincham_full == omega); otherwise, and for atoms without state (new atoms: fields are
+// created zero), the leap-frog starts from omega at the first step, inverting Eqs. 10-12.
+//
+// The rotation runs over batches of atoms copied into small arrays, so that the compiler
+// vectorises the per-atom kernel (spherocyl_fincham.h) across the batch; the Kokkos fix calls
+// the same kernel per thread.
 
 #include "fix_nve_fincham.h"
 
@@ -18,62 +27,152 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
-#include "memory.h"
 #include "spherocyl_fincham.h"
 #include "spherocyl_inertia.h"
 #include "spherocyl_math.h"
 #include "update.h"
 
-#include <cmath>
-#include <cstring>
-#include <limits>
+#include <array>
+#include <utility>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 using namespace SpherocylKernel;
 
-// atom->omega is taken as changed by the user (set, velocity, ...) when it differs from the
-// fix's own full-step value by more than this (relative); the fix then restarts from it
-static constexpr double OMEGA_MATCH_TOL = 1.0e-13;
+static constexpr int HALF_DT = AtomVecSpherocyl::HALF_DT;
+
+namespace {
+
+// GCC on x86-64: the loops over atoms are also compiled for AVX2 and AVX-512 and picked at load
+// time; build flags stay as they are. No FMA in the clones: no contraction of a * b + c, so
+// every clone gives the results of the scalar code bit for bit.
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__INTEL_COMPILER) && \
+    defined(__x86_64__) && !defined(__CUDACC__)
+#define SPHEROCYL_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define SPHEROCYL_CLONES
+#endif
+
+// the per-atom arrays one integration pass reads and writes, as flat arrays (LAMMPS allocates
+// each 2d per-atom array contiguously)
+struct Arrays {
+  double *x, *v, *quat, *omega, *half, *full;
+  const double *f, *torque, *rmass, *radius, *length;
+};
+
+// the flat arrays of atoms (nlocal > 0: they exist)
+Arrays arrays_of(Atom *atom, AtomVecSpherocyl *avec)
+{
+  return {atom->x[0],  atom->v[0],      atom->quat[0],  atom->omega[0], avec->fincham_half[0],
+          avec->fincham_full[0], atom->f[0], atom->torque[0], atom->rmass, atom->radius,
+          avec->length};
+}
+
+// initial_integrate of atoms i0 <= i < i1: velocity Verlet half kick and drift, one Fincham
+// step and the half-step omega in space. A straight loop over flat arrays (restrict pointers
+// as arguments: GCC then vectorises the per-atom kernel across atoms).
+SPHEROCYL_CLONES void initial_range(double *__restrict x, double *__restrict v,
+                                    double *__restrict quat, double *__restrict omega,
+                                    double *__restrict half, const double *__restrict f,
+                                    const double *__restrict torque,
+                                    const double *__restrict rmass,
+                                    const double *__restrict radius,
+                                    const double *__restrict length, int i0, int i1, double dt,
+                                    double dtf, double ftm2v)
+{
+  for (int i = i0; i < i1; i++) {
+    const double dtfm = dtf / rmass[i];
+    for (int k = 0; k < 3; k++) {
+      v[3 * i + k] += dtfm * f[3 * i + k];
+      x[3 * i + k] += dt * v[3 * i + k];
+    }
+    double q[4] = {quat[4 * i], quat[4 * i + 1], quat[4 * i + 2], quat[4 * i + 3]};
+    double w[3] = {half[4 * i], half[4 * i + 1], half[4 * i + 2]};
+    const double ts[3] = {torque[3 * i] * ftm2v, torque[3 * i + 1] * ftm2v,
+                          torque[3 * i + 2] * ftm2v};
+    double om[3];
+    fincham_rotate(q, w, ts, rotor_inertia(rmass[i], radius[i], length[i]), dt, om);
+    for (int k = 0; k < 4; k++) quat[4 * i + k] = q[k];
+    for (int k = 0; k < 3; k++) {
+      half[4 * i + k] = w[k];
+      omega[3 * i + k] = om[k];
+    }
+  }
+}
+
+// final_integrate of atoms i0 <= i < i1: velocity half kick, the full-step w and omega
+SPHEROCYL_CLONES void final_range(double *__restrict v, double *__restrict omega,
+                                  double *__restrict full, const double *__restrict quat,
+                                  const double *__restrict half, const double *__restrict f,
+                                  const double *__restrict torque,
+                                  const double *__restrict rmass,
+                                  const double *__restrict radius,
+                                  const double *__restrict length, int i0, int i1, double dt,
+                                  double dtf, double ftm2v)
+{
+  for (int i = i0; i < i1; i++) {
+    const double dtfm = dtf / rmass[i];
+    for (int k = 0; k < 3; k++) v[3 * i + k] += dtfm * f[3 * i + k];
+    const double q[4] = {quat[4 * i], quat[4 * i + 1], quat[4 * i + 2], quat[4 * i + 3]};
+    const double w[3] = {half[4 * i], half[4 * i + 1], half[4 * i + 2]};
+    const double ts[3] = {torque[3 * i] * ftm2v, torque[3 * i + 1] * ftm2v,
+                          torque[3 * i + 2] * ftm2v};
+    double wf[3], om[3];
+    fincham_full_step(q, w, ts, rotor_inertia(rmass[i], radius[i], length[i]), dt, wf, om);
+    for (int k = 0; k < 3; k++) {
+      full[3 * i + k] = wf[k];
+      omega[3 * i + k] = om[k];
+    }
+  }
+}
+
+// number of atoms i0 <= i < i1 whose leap-frog state is not of timestep dt
+SPHEROCYL_CLONES int count_unstarted(const double *__restrict half, int i0, int i1, double dt)
+{
+  int n = 0;
+  for (int i = i0; i < i1; i++) n += (half[4 * i + HALF_DT] != dt) ? 1 : 0;
+  return n;
+}
+
+// calls fn(i0, i1) for each maximal run of consecutive atoms i < nlocal of the group
+template <class Fn> void for_each_run(int nlocal, const int *mask, int groupbit, Fn fn)
+{
+  if (groupbit == 1) {    // group all
+    fn(0, nlocal);
+    return;
+  }
+  auto take = [&](int j) { return (mask[j] & groupbit) != 0; };
+  int i = 0;
+  while (i < nlocal) {
+    while (i < nlocal && !take(i)) i++;
+    const int i0 = i;
+    while (i < nlocal && take(i)) i++;
+    if (i > i0) fn(i0, i);
+  }
+}
+
+}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 FixNVEFincham::FixNVEFincham(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), avec(nullptr), state(nullptr), nmax_state(0)
+    Fix(lmp, narg, arg), avec(nullptr)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix nve/fincham command: it takes no arguments");
+  check_atom_style();
+  time_integrate = 1;
+}
 
+/* ---------------------------------------------------------------------- */
+
+void FixNVEFincham::check_atom_style()
+{
   avec = AtomVecSpherocyl::of(atom);
   if (!avec)
     error->all(FLERR, "Fix nve/fincham requires atom style spherocyl (atom style is {})",
                atom->atom_style);
-
-  time_integrate = 1;
-  dynamic_group_allow = 1;
-  create_attribute = 1;
-  restart_peratom = 1;
-  maxexchange = NSTATE;
-
-  peratom_flag = 1;
-  size_peratom_cols = 6;
-  peratom_freq = 1;
-
-  FixNVEFincham::grow_arrays(atom->nmax);
-  atom->add_callback(Atom::GROW);
-  atom->add_callback(Atom::RESTART);
 }
-
-/* ---------------------------------------------------------------------- */
-
-FixNVEFincham::~FixNVEFincham()
-{
-  if (copymode) return;
-  atom->delete_callback(id, Atom::GROW);
-  atom->delete_callback(id, Atom::RESTART);
-  memory->destroy(state);
-}
-
-/* ---------------------------------------------------------------------- */
 
 int FixNVEFincham::setmask()
 {
@@ -87,10 +186,7 @@ int FixNVEFincham::setmask()
 
 void FixNVEFincham::init()
 {
-  avec = AtomVecSpherocyl::of(atom);
-  if (!avec)
-    error->all(FLERR, "Fix nve/fincham requires atom style spherocyl (atom style is {})",
-               atom->atom_style);
+  check_atom_style();
   if (domain->dimension != 3) error->all(FLERR, "Fix nve/fincham requires a 3d simulation");
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix nve/fincham does not support run_style respa");
@@ -103,75 +199,55 @@ void FixNVEFincham::init()
                    "and mass {}", atom->tag[i], atom->radius[i], atom->rmass[i]);
 }
 
-/* ---------------------------------------------------------------------- */
-
-void FixNVEFincham::principal_moments(int i, double *inertia) const
+int FixNVEFincham::local_count() const
 {
-  principal_inertia(atom->rmass[i], atom->radius[i], avec->length[i], inertia);
-}
-
-// torque in the body frame, in units where I dw/dt = M
-void FixNVEFincham::body_torque(int i, const double R[3][3], double *tb) const
-{
-  space_to_body(R, atom->torque[i], tb);
-  for (int k = 0; k < 3; k++) tb[k] *= force->ftm2v;
-}
-
-// is atom->omega still the full-step value this fix wrote (and for this orientation)?
-bool FixNVEFincham::state_matches_atom(int i, const double R[3][3]) const
-{
-  const double *s = state[i];
-  if (std::isnan(s[DTSTATE])) return false;    // no state yet for this atom
-  double w[3];
-  body_to_space(R, &s[WFULL], w);
-  const double *om = atom->omega[i];
-  double diff = 0.0, norm = 0.0;
-  for (int k = 0; k < 3; k++) {
-    diff += (w[k] - om[k]) * (w[k] - om[k]);
-    norm += om[k] * om[k];
-  }
-  return diff <= OMEGA_MATCH_TOL * OMEGA_MATCH_TOL * norm;
+  return (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
 }
 
 /* ----------------------------------------------------------------------
-   (re)start the leap-frog of atom i at the current time with the current dt from the stored
-   full-step w (taken from atom->omega if the atom has no state). The staggered w(t - dt/2) is
-   the one whose half kick with M(t) gives back w(t), so the start is second-order accurate.
-   Called from initial_integrate, where M(t) includes the torques of all fixes.
-------------------------------------------------------------------------- */
-
-void FixNVEFincham::start_state(int i, bool from_atom_omega)
-{
-  double R[3][3], inertia[3], tb[3];
-  double *s = state[i];
-  quat_to_mat(atom->quat[i], R);
-  principal_moments(i, inertia);
-  body_torque(i, R, tb);
-  if (from_atom_omega) space_to_body(R, atom->omega[i], &s[WFULL]);
-  fincham_start(&s[WFULL], inertia, tb, update->dt, &s[WHALF]);
-  s[DTSTATE] = update->dt;
-}
-
-/* ----------------------------------------------------------------------
-   Keep the stored state when it belongs to the atom's current omega and quaternion
-   (continued run, restart). Otherwise (first run, new atoms, omega or quat changed by the
-   user) take the full-step w from atom->omega and mark the leap-frog for a start at the first
-   step (DTSTATE = 0). A stored state made with another timestep is converted at the first
-   step (DTSTATE != dt).
+   the continuation rule: the stored state holds if omega and the quaternion are bit for bit
+   what final_integrate left; else the leap-frog starts from omega at the first step
 ------------------------------------------------------------------------- */
 
 void FixNVEFincham::setup(int /*vflag*/)
 {
+  double **quat = atom->quat, **omega = atom->omega;
+  double **half = avec->fincham_half, **full = avec->fincham_full;
   const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
+  const int nlocal = local_count();
   for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    double R[3][3];
-    quat_to_mat(atom->quat[i], R);
-    if (!state_matches_atom(i, R)) {
-      space_to_body(R, atom->omega[i], &state[i][WFULL]);
-      state[i][DTSTATE] = 0.0;
-    }
+    if (!(mask[i] & groupbit) || half[i][HALF_DT] == 0.0) continue;
+    double w[3];
+    quat_rotate(quat[i], full[i], w);
+    if (w[0] != omega[i][0] || w[1] != omega[i][1] || w[2] != omega[i][2])
+      half[i][HALF_DT] = 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   (re)start the leap-frog of atoms whose state is not of this timestep: from the stored
+   full-step w if there is one (a timestep change), else from omega. The staggered w(t - dt/2)
+   is the one whose half kick with M(t) gives w(t): a second-order start.
+------------------------------------------------------------------------- */
+
+void FixNVEFincham::start_leapfrog(int nlocal)
+{
+  double **quat = atom->quat, **omega = atom->omega, **torque = atom->torque;
+  double **half = avec->fincham_half, **full = avec->fincham_full;
+  const int *mask = atom->mask;
+  const double dt = update->dt, ftm2v = force->ftm2v;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit) || half[i][HALF_DT] == dt) continue;
+    double wf[3], tb[3];
+    const double ts[3] = {torque[i][0] * ftm2v, torque[i][1] * ftm2v, torque[i][2] * ftm2v};
+    quat_rotate_inverse(quat[i], ts, tb);
+    if (half[i][HALF_DT] > 0.0)
+      for (int k = 0; k < 3; k++) wf[k] = full[i][k];
+    else
+      quat_rotate_inverse(quat[i], omega[i], wf);
+    fincham_start(wf, tb, rotor_inertia(atom->rmass[i], atom->radius[i], avec->length[i]), dt,
+                  half[i]);
+    half[i][HALF_DT] = dt;
   }
 }
 
@@ -179,145 +255,41 @@ void FixNVEFincham::setup(int /*vflag*/)
 
 void FixNVEFincham::initial_integrate(int /*vflag*/)
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **quat = atom->quat;
-  double *rmass = atom->rmass;
-  int *mask = atom->mask;
-  int nlocal = atom->nlocal;
-  if (igroup == atom->firstgroup) nlocal = atom->nfirst;
+  const int nlocal = local_count();
+  if (nlocal == 0) return;
+  const Arrays a = arrays_of(atom, avec);
+  const double dt = update->dt, dtf = 0.5 * dt * force->ftm2v, ftm2v = force->ftm2v;
+  if (count_unstarted(a.half, 0, nlocal, dt) > 0) start_leapfrog(nlocal);
 
-  const double dt = update->dt;
-  const double dtv = dt;
-  const double dtf = 0.5 * dt * force->ftm2v;
-
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-
-    const double dtfm = dtf / rmass[i];
-    v[i][0] += dtfm * f[i][0];
-    v[i][1] += dtfm * f[i][1];
-    v[i][2] += dtfm * f[i][2];
-    x[i][0] += dtv * v[i][0];
-    x[i][1] += dtv * v[i][1];
-    x[i][2] += dtv * v[i][2];
-
-    // first step, timestep changed (timestep, fix dt/reset), or an atom added during the run
-    if (state[i][DTSTATE] != dt) start_state(i, std::isnan(state[i][DTSTATE]));
-
-    double *s = state[i];
-    double R[3][3], inertia[3], tb[3];
-    quat_to_mat(quat[i], R);
-    principal_moments(i, inertia);
-    body_torque(i, R, tb);
-    fincham_step(&s[WHALF], quat[i], inertia, tb, dt, &s[WHALF], quat[i], &s[WFULL]);
-
-    quat_to_mat(quat[i], R);
-    body_to_space(R, &s[WHALF], omega[i]);
-  }
+  for_each_run(nlocal, atom->mask, groupbit, [&](int i0, int i1) {
+                 initial_range(a.x, a.v, a.quat, a.omega, a.half, a.f, a.torque, a.rmass,
+                               a.radius, a.length, i0, i1, dt, dtf, ftm2v);
+               });
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   atoms created during this step (fix pour, fix deposit) have no state yet: they get the
+   velocity half kick, their omega stays as given and the leap-frog starts from it at the next
+   step: their omega is kept across final_range
+------------------------------------------------------------------------- */
 
 void FixNVEFincham::final_integrate()
 {
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double *rmass = atom->rmass;
-  int *mask = atom->mask;
-  int nlocal = atom->nlocal;
-  if (igroup == atom->firstgroup) nlocal = atom->nfirst;
+  const int nlocal = local_count();
+  if (nlocal == 0) return;
 
-  const double dt = update->dt;
-  const double dtf = 0.5 * dt * force->ftm2v;
+  const Arrays a = arrays_of(atom, avec);
+  const double dt = update->dt, dtf = 0.5 * dt * force->ftm2v, ftm2v = force->ftm2v;
+  std::vector<std::pair<int, std::array<double, 3>>> kept;
+  if (count_unstarted(a.half, 0, nlocal, dt) > 0)
+    for (int i = 0; i < nlocal; i++)
+      if ((atom->mask[i] & groupbit) && a.half[4 * i + HALF_DT] != dt)
+        kept.push_back({i, {atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]}});
 
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-
-    const double dtfm = dtf / rmass[i];
-    v[i][0] += dtfm * f[i][0];
-    v[i][1] += dtfm * f[i][1];
-    v[i][2] += dtfm * f[i][2];
-
-    double *s = state[i];
-    double R[3][3], inertia[3], tb[3];
-    quat_to_mat(atom->quat[i], R);
-    principal_moments(i, inertia);
-    body_torque(i, R, tb);
-    fincham_half_kick(&s[WHALF], inertia, tb, dt, &s[WFULL]);
-    body_to_space(R, &s[WFULL], omega[i]);
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
-// new rows hold no state (NaN): atoms made by create_atoms or read_data after the fix was
-// defined start from their omega like the others
-void FixNVEFincham::grow_arrays(int nmax)
-{
-  memory->grow(state, nmax, NSTATE, "nve/fincham:state");
-  for (int i = nmax_state; i < nmax; i++) FixNVEFincham::set_arrays(i);
-  nmax_state = nmax;
-  array_atom = state;
-}
-
-// with delflag, atom i moved into the slot of a deleted atom: its old row is free, and a later
-// create_atoms must not find a state there
-void FixNVEFincham::copy_arrays(int i, int j, int delflag)
-{
-  memcpy(state[j], state[i], sizeof(double) * NSTATE);
-  if (delflag && i != j) FixNVEFincham::set_arrays(i);
-}
-
-// new atom: no state yet; setup() or initial_integrate() start it from atom->omega
-void FixNVEFincham::set_arrays(int i)
-{
-  for (int k = 0; k < NSTATE; k++) state[i][k] = std::numeric_limits<double>::quiet_NaN();
-}
-
-int FixNVEFincham::pack_exchange(int i, double *buf)
-{
-  for (int k = 0; k < NSTATE; k++) buf[k] = state[i][k];
-  return NSTATE;
-}
-
-int FixNVEFincham::unpack_exchange(int nlocal, double *buf)
-{
-  for (int k = 0; k < NSTATE; k++) state[nlocal][k] = buf[k];
-  return NSTATE;
-}
-
-int FixNVEFincham::pack_restart(int i, double *buf)
-{
-  // buf[0] = size of this fix's entry, as the other fixes read it
-  buf[0] = NSTATE + 1;
-  for (int k = 0; k < NSTATE; k++) buf[k + 1] = state[i][k];
-  return NSTATE + 1;
-}
-
-void FixNVEFincham::unpack_restart(int nlocal, int nth)
-{
-  double **extra = atom->extra;
-  int m = 0;
-  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
-  for (int k = 0; k < NSTATE; k++) state[nlocal][k] = extra[nlocal][m++];
-}
-
-int FixNVEFincham::size_restart(int /*nlocal*/)
-{
-  return NSTATE + 1;
-}
-
-int FixNVEFincham::maxsize_restart()
-{
-  return NSTATE + 1;
-}
-
-double FixNVEFincham::memory_usage()
-{
-  return (double) atom->nmax * NSTATE * sizeof(double);
+  for_each_run(nlocal, atom->mask, groupbit, [&](int i0, int i1) {
+                 final_range(a.v, a.omega, a.full, a.quat, a.half, a.f, a.torque, a.rmass,
+                             a.radius, a.length, i0, i1, dt, dtf, ftm2v);
+               });
+  for (auto &[i, w] : kept)
+    for (int k = 0; k < 3; k++) atom->omega[i][k] = w[k];
 }

@@ -2,25 +2,27 @@
    SPHEROCYL package for LAMMPS: soft spherocylinders.
 ------------------------------------------------------------------------- */
 
-// One Fincham leap-frog rotation step (Rubio-Largo et al. 2016, Eqs. 6-15; Fincham,
-// Mol. Simul. 8 (1992) 165) on the body-frame angular velocity, as a header kernel for the
-// CPU fix and the Kokkos fix.
+// Fincham's leap-frog for the rotation of an axisymmetric body (Rubio-Largo et al. 2016,
+// Eqs. 6-15; Fincham, Mol. Simul. 8 (1992) 165), as header kernels for the CPU fix and the
+// Kokkos fix: one per-atom step, the half kick that gives the full-step angular velocity,
+// and the start of the leap-frog from a full-step value.
 //
 // State: body-frame angular velocity at half steps, w(t - dt/2), quaternion at full steps,
-// q(t) (w, i, j, k; body -> space). Euler equations in the body frame (Eq. 6):
-//   I_x dw_x/dt = (I_y - I_z) w_y w_z + M_x   (and cyclic),
-// with M the body-frame torque in units where I dw/dt = M (mass length^2 / time^2, i.e. the
-// LAMMPS torque times force->ftm2v).
+// q(t) (w, i, j, k; body -> space). Euler equations in the body frame (Eq. 6), for moments
+// {I_perp, I_perp, I_par} (RotorInertia, spherocyl_inertia.h); the torque M is body-frame
+// and in units where I dw/dt = M (the LAMMPS torque times force->ftm2v).
 //
 // Gyroscopic term of the full-step kick (Eqs. 13-15): the paper prints it at w(t - dt/2);
 // that is a forward-Euler step of length dt, first order (tests/unit/test_fincham.cpp,
 // FinchamOrder.PrintedVariantIsFirstOrder). Fincham's scheme evaluates it at the full-step
 // w(t) of Eqs. 10-12: a midpoint step, second order (FinchamOrder.TorqueFreeTopIsSecondOrder).
-// fincham_step() uses w(t); fincham_step_as_printed() keeps the printed form for that test.
+// The spin about the axis changes only by the axial torque, bit for bit: gyro multiplies
+// nothing in its equation.
 
 #ifndef LMP_SPHEROCYL_FINCHAM_H
 #define LMP_SPHEROCYL_FINCHAM_H
 
+#include "spherocyl_inertia.h"
 #include "spherocyl_inline.h"
 #include "spherocyl_math.h"
 
@@ -35,91 +37,88 @@ SPHEROCYL_INLINE void quat_derivative(const double q[4], const double w[3], doub
   qdot[3] = 0.5 * (-q[2] * w[0] + q[1] * w[1] + q[0] * w[2]);
 }
 
-// Right-hand side of the Euler equations, gyroscopic term evaluated at wg.
-SPHEROCYL_INLINE void euler_rhs(const double inertia[3], const double wg[3],
-                                const double torque_b[3], double rhs[3])
+// w_out = w + c dw/dt, dw/dt the Euler right-hand side with the gyroscopic term at wg.
+SPHEROCYL_INLINE void euler_kick(const double w[3], const double wg[3], const double tb[3],
+                                 const RotorInertia &I, double c, double w_out[3])
 {
-  rhs[0] = ((inertia[1] - inertia[2]) * wg[1] * wg[2] + torque_b[0]) / inertia[0];
-  rhs[1] = ((inertia[2] - inertia[0]) * wg[2] * wg[0] + torque_b[1]) / inertia[1];
-  rhs[2] = ((inertia[0] - inertia[1]) * wg[0] * wg[1] + torque_b[2]) / inertia[2];
+  const double r0 = I.gyro * wg[1] * wg[2] + tb[0] * I.inv_perp;
+  const double r1 = -I.gyro * wg[2] * wg[0] + tb[1] * I.inv_perp;
+  const double r2 = tb[2] * I.inv_par;
+  w_out[0] = w[0] + c * r0;
+  w_out[1] = w[1] + c * r1;
+  w_out[2] = w[2] + c * r2;
 }
 
-// Eqs. 10-12: w(t) = w(t - dt/2) + dt/2 rhs(w(t - dt/2), M(t)). The fix also uses it after
-// the force call of a step, with w(t + dt/2) and M(t + dt), for the full-step w(t + dt).
-SPHEROCYL_INLINE void fincham_half_kick(const double w_half[3], const double inertia[3],
-                                        const double torque_b[3], double dt, double w_full[3])
+// Eqs. 10-12: w(t) = w(t - dt/2) + dt/2 dw/dt(w(t - dt/2), M(t)). After the force call of a
+// step it gives the full-step w(t + dt) from w(t + dt/2) and M(t + dt); the next step's
+// Eqs. 10-12 give the same value again.
+SPHEROCYL_INLINE void fincham_half_kick(const double w_half[3], const double tb[3],
+                                        const RotorInertia &I, double dt, double w_full[3])
 {
-  double rhs[3];
-  euler_rhs(inertia, w_half, torque_b, rhs);
-  for (int k = 0; k < 3; k++) w_full[k] = w_half[k] + 0.5 * dt * rhs[k];
+  euler_kick(w_half, w_half, tb, I, 0.5 * dt, w_full);
 }
 
-// Inverse of fincham_half_kick: the staggered w(t - dt/2) whose half kick gives w_full.
-// Used to start the leap-frog from a full-step w(t) (first run, new atoms, a timestep change)
-// without a first-order start error. Fixed-point iteration; it contracts by about
-// dt |w| (I_max - I_min) / (2 I_min) per sweep and is exact after one sweep for spheres.
-SPHEROCYL_INLINE void fincham_start(const double w_full[3], const double inertia[3],
-                                    const double torque_b[3], double dt, double w_half[3])
+// One step, q(t), w(t - dt/2) -> q(t + dt), w(t + dt/2) in place, with the body-frame torque
+// M(t). GYRO_AT_FULL = false is the paper's printed Eqs. 13-15 (first order, tests only).
+template <bool GYRO_AT_FULL>
+SPHEROCYL_INLINE void fincham_step_variant(double q[4], double w[3], const double tb[3],
+                                           const RotorInertia &I, double dt)
+{
+  double wt[3], qdot[4], qmid[4];
+  euler_kick(w, w, tb, I, 0.5 * dt, wt);                       // Eqs. 10-12: w(t)
+  quat_derivative(q, wt, qdot);                                // Eq. 7 at t
+  for (int k = 0; k < 4; k++) qmid[k] = q[k] + 0.5 * dt * qdot[k];    // Eq. 9
+  euler_kick(w, GYRO_AT_FULL ? wt : w, tb, I, dt, w);          // Eqs. 13-15: w(t + dt/2)
+  quat_derivative(qmid, w, qdot);                              // Eq. 7 at t + dt/2
+  for (int k = 0; k < 4; k++) q[k] += dt * qdot[k];            // Eq. 8
+  quat_normalize(q);
+}
+
+SPHEROCYL_INLINE void fincham_step(double q[4], double w[3], const double tb[3],
+                                   const RotorInertia &I, double dt)
+{
+  fincham_step_variant<true>(q, w, tb, I, dt);
+}
+
+// The rotation part of one time step of an atom, what the integrators call: space-frame
+// torque ts (already times ftm2v) -> body frame, one step, and the space-frame angular
+// velocity of the half step R(q(t + dt)) w(t + dt/2) that the contact forces of t + dt see.
+SPHEROCYL_INLINE void fincham_rotate(double q[4], double w[3], const double ts[3],
+                                     const RotorInertia &I, double dt, double omega[3])
+{
+  double tb[3];
+  quat_rotate_inverse(q, ts, tb);
+  fincham_step(q, w, tb, I, dt);
+  quat_rotate(q, w, omega);
+}
+
+// The full-step part after the force call: w(t + dt) from w(t + dt/2) and the space-frame
+// torque M(t + dt), and omega = R(q) w(t + dt) in space, what computes and dumps see.
+SPHEROCYL_INLINE void fincham_full_step(const double q[4], const double w_half[3],
+                                        const double ts[3], const RotorInertia &I, double dt,
+                                        double w_full[3], double omega[3])
+{
+  double tb[3];
+  quat_rotate_inverse(q, ts, tb);
+  fincham_half_kick(w_half, tb, I, dt, w_full);
+  quat_rotate(q, w_full, omega);
+}
+
+// Inverse of fincham_half_kick: the staggered w(t - dt/2) whose half kick with M(t) gives
+// w_full = w(t). Starts the leap-frog from a full-step value (first run, new atoms, a changed
+// omega or timestep) without a first-order start error. Fixed-point iteration; it contracts
+// by about dt |w| |gyro| / 2 per sweep and is exact after one sweep for spheres.
+SPHEROCYL_INLINE void fincham_start(const double w_full[3], const double tb[3],
+                                    const RotorInertia &I, double dt, double w_half[3])
 {
   for (int k = 0; k < 3; k++) w_half[k] = w_full[k];
   for (int iter = 0; iter < 50; iter++) {
-    double rhs[3], next[3];
-    euler_rhs(inertia, w_half, torque_b, rhs);
-    bool same = true;
-    for (int k = 0; k < 3; k++) {
-      next[k] = w_full[k] - 0.5 * dt * rhs[k];
-      if (next[k] != w_half[k]) same = false;
-      w_half[k] = next[k];
-    }
+    double next[3];
+    euler_kick(w_full, w_half, tb, I, -0.5 * dt, next);
+    const bool same = next[0] == w_half[0] && next[1] == w_half[1] && next[2] == w_half[2];
+    for (int k = 0; k < 3; k++) w_half[k] = next[k];
     if (same) break;
   }
-}
-
-// The step, with the gyroscopic term of the full kick at w(t) (gyro_at_full) or as printed.
-SPHEROCYL_INLINE void fincham_step_impl(const double w_half[3], const double q[4],
-                                        const double inertia[3], const double torque_b[3],
-                                        double dt, double w_half_new[3], double q_new[4],
-                                        double w_full[3], bool gyro_at_full)
-{
-  double wt[3], rhs[3], wn[3], qdot[4], qmid[4], qn[4];
-
-  fincham_half_kick(w_half, inertia, torque_b, dt, wt);    // Eqs. 10-12: w(t)
-  quat_derivative(q, wt, qdot);                            // Eq. 7 at t
-  for (int k = 0; k < 4; k++) qmid[k] = q[k] + 0.5 * dt * qdot[k];    // Eq. 9
-
-  euler_rhs(inertia, gyro_at_full ? wt : w_half, torque_b, rhs);     // Eqs. 13-15
-  for (int k = 0; k < 3; k++) wn[k] = w_half[k] + dt * rhs[k];
-
-  quat_derivative(qmid, wn, qdot);                         // Eq. 7 at t + dt/2
-  for (int k = 0; k < 4; k++) qn[k] = q[k] + dt * qdot[k];    // Eq. 8
-  quat_normalize(qn);
-
-  // outputs last, so that they may alias the inputs
-  for (int k = 0; k < 3; k++) {
-    w_full[k] = wt[k];
-    w_half_new[k] = wn[k];
-  }
-  for (int k = 0; k < 4; k++) q_new[k] = qn[k];
-}
-
-// One step: inputs w_b(t - dt/2), q(t), principal moments, body-frame torque M(t), dt;
-// outputs w_b(t + dt/2), q(t + dt) (unit norm) and the full-step w_b(t). Outputs may alias
-// inputs (e.g. w_half_new == w_half, q_new == q).
-SPHEROCYL_INLINE void fincham_step(const double w_half[3], const double q[4],
-                                   const double inertia[3], const double torque_b[3], double dt,
-                                   double w_half_new[3], double q_new[4], double w_full[3])
-{
-  fincham_step_impl(w_half, q, inertia, torque_b, dt, w_half_new, q_new, w_full, true);
-}
-
-// The paper's Eqs. 13-15 exactly as printed (gyroscopic term at w(t - dt/2)): first order.
-// Kept only to show the difference in the tests.
-SPHEROCYL_INLINE void fincham_step_as_printed(const double w_half[3], const double q[4],
-                                              const double inertia[3], const double torque_b[3],
-                                              double dt, double w_half_new[3], double q_new[4],
-                                              double w_full[3])
-{
-  fincham_step_impl(w_half, q, inertia, torque_b, dt, w_half_new, q_new, w_full, false);
 }
 
 }    // namespace SpherocylKernel

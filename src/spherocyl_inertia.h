@@ -43,6 +43,44 @@ SPHEROCYL_INLINE void principal_inertia(double m, double r, double l, double ine
   inertia[2] = inertia_parallel(rho, r, l);
 }
 
+// What the Euler equations of an axisymmetric body (moments I_perp, I_perp, I_par) need:
+//   dw_x/dt = gyro w_y w_z + M_x / I_perp,  dw_y/dt = -gyro w_z w_x + M_y / I_perp,
+//   dw_z/dt = M_z / I_par,                  gyro = (I_perp - I_par) / I_perp.
+struct RotorInertia {
+  double inv_perp;    // 1 / I_perp
+  double inv_par;     // 1 / I_par
+  double gyro;        // (I_perp - I_par) / I_perp; exactly 0 for a sphere (l = 0)
+};
+
+// RotorInertia of a spherocylinder of mass m, cap radius r, cylinder length l, with one
+// division: with I_perp = rho pi P, I_par = rho pi Q and rho pi = m / (r^2 (l + 4r/3)),
+// 1 / I_perp = c Q d, 1 / I_par = c P d, gyro = (P - Q) Q m d, c = r^2 (l + 4r/3),
+// d = 1 / (m P Q); P - Q = l (l^2 r^2 / 12 + l r^3 / 3 + r^4 / 4) vanishes exactly at l = 0.
+SPHEROCYL_INLINE RotorInertia rotor_inertia(double m, double r, double l)
+{
+  const double r2 = r * r, r3 = r2 * r, r4 = r3 * r;
+  const double pmq = l * (l * l * r2 / 12.0 + l * r3 / 3.0 + 0.25 * r4);
+  const double q = r4 * (0.5 * l + 8.0 / 15.0 * r);
+  const double p = pmq + q;
+  const double c = r2 * (l + 4.0 / 3.0 * r);
+  const double d = 1.0 / (m * p * q);
+  RotorInertia ri;
+  ri.inv_perp = c * q * d;
+  ri.inv_par = c * p * d;
+  ri.gyro = pmq * q * m * d;
+  return ri;
+}
+
+// RotorInertia from the principal moments (tests, other bodies)
+SPHEROCYL_INLINE RotorInertia rotor_from_moments(double iperp, double ipar)
+{
+  RotorInertia ri;
+  ri.inv_perp = 1.0 / iperp;
+  ri.inv_par = 1.0 / ipar;
+  ri.gyro = (iperp - ipar) / iperp;
+  return ri;
+}
+
 }    // namespace SpherocylKernel
 
 #endif

@@ -67,6 +67,29 @@ SPHEROCYL_INLINE void space_to_body(const double R[3][3], const double s[3], dou
   b[2] = R[0][2] * s[0] + R[1][2] * s[1] + R[2][2] * s[2];
 }
 
+// space = R(q) body for a unit quaternion, without building R: with t = 2 v x b,
+// R b = b + w t + v x t (v the vector part of q)
+SPHEROCYL_INLINE void quat_rotate(const double q[4], const double b[3], double s[3])
+{
+  const double t0 = 2.0 * (q[2] * b[2] - q[3] * b[1]);
+  const double t1 = 2.0 * (q[3] * b[0] - q[1] * b[2]);
+  const double t2 = 2.0 * (q[1] * b[1] - q[2] * b[0]);
+  s[0] = b[0] + q[0] * t0 + (q[2] * t2 - q[3] * t1);
+  s[1] = b[1] + q[0] * t1 + (q[3] * t0 - q[1] * t2);
+  s[2] = b[2] + q[0] * t2 + (q[1] * t1 - q[2] * t0);
+}
+
+// body = R(q)^T space: the rotation by the conjugate quaternion (w, -v)
+SPHEROCYL_INLINE void quat_rotate_inverse(const double q[4], const double s[3], double b[3])
+{
+  const double t0 = 2.0 * (q[2] * s[2] - q[3] * s[1]);
+  const double t1 = 2.0 * (q[3] * s[0] - q[1] * s[2]);
+  const double t2 = 2.0 * (q[1] * s[1] - q[2] * s[0]);
+  b[0] = s[0] - q[0] * t0 + (q[2] * t2 - q[3] * t1);
+  b[1] = s[1] - q[0] * t1 + (q[3] * t0 - q[1] * t2);
+  b[2] = s[2] - q[0] * t2 + (q[1] * t1 - q[2] * t0);
+}
+
 SPHEROCYL_INLINE void quat_normalize(double q[4])
 {
   const double n = 1.0 / std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);

@@ -12,6 +12,7 @@
 #include "group.h"
 #include "math_const.h"
 #include "random_park.h"
+#include "spherocyl_inertia.h"
 
 #include <cmath>
 #include <cstring>
@@ -34,7 +35,7 @@ void SpherocylSet::command(int narg, char **arg)
   if (igroup < 0) error->all(FLERR, "spherocyl/set: could not find group ID {}", arg[0]);
   const int groupbit = group->bitmask[igroup];
 
-  double diameter = -1.0, len = -1.0, rho = -1.0;
+  double diameter = -1.0, len = -1.0, rho = -1.0, mass = -1.0;
   enum { KEEP, GIVEN, RANDOM, AXIS } orient = KEEP;
   double qgiven[4] = {1.0, 0.0, 0.0, 0.0};
   int seed = 0;
@@ -55,6 +56,11 @@ void SpherocylSet::command(int narg, char **arg)
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "spherocyl/set density", error);
       rho = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(rho > 0.0)) error->all(FLERR, "spherocyl/set density {} must be > 0", rho);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "mass") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "spherocyl/set mass", error);
+      mass = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(mass > 0.0)) error->all(FLERR, "spherocyl/set mass {} must be > 0", mass);
       iarg += 2;
     } else if (strcmp(arg[iarg], "quat") == 0) {
       if (iarg + 5 > narg) utils::missing_cmd_args(FLERR, "spherocyl/set quat", error);
@@ -100,6 +106,10 @@ void SpherocylSet::command(int narg, char **arg)
     }
   }
 
+  if (rho > 0.0 && mass > 0.0)
+    error->all(FLERR, "spherocyl/set: give density or mass, not both");
+  const bool reshape = diameter > 0.0 || len >= 0.0 || rho > 0.0 || mass > 0.0;
+
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   double **x = atom->x;
@@ -110,10 +120,15 @@ void SpherocylSet::command(int narg, char **arg)
   bigint nlocal_set = 0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double d_i = diameter > 0.0 ? diameter : 2.0 * atom->radius[i];
-    const double l_i = len >= 0.0 ? len : avec->length[i];
-    const double rho_i = rho > 0.0 ? rho : avec->density(i);
-    avec->set_shape(i, d_i, l_i, rho_i);
+    if (reshape) {
+      const double d_i = diameter > 0.0 ? diameter : 2.0 * atom->radius[i];
+      const double l_i = len >= 0.0 ? len : avec->length[i];
+      // a given mass sets the density; else the density stays (or is given)
+      const double rho_i = mass > 0.0 ? mass / SpherocylKernel::volume(0.5 * d_i, l_i)
+                                      : (rho > 0.0 ? rho : avec->density(i));
+      avec->set_shape(i, d_i, l_i, rho_i);
+      if (mass > 0.0) atom->rmass[i] = mass;
+    }
 
     if (orient == GIVEN || orient == AXIS) {
       for (int k = 0; k < 4; k++) quat[i][k] = qgiven[k];

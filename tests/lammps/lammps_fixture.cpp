@@ -103,6 +103,18 @@ double *Lammps::length()
   return avec ? avec->length : nullptr;
 }
 
+double **Lammps::fincham_half()
+{
+  auto avec = AtomVecSpherocyl::of(atom());
+  return avec ? avec->fincham_half : nullptr;
+}
+
+double **Lammps::fincham_full()
+{
+  auto avec = AtomVecSpherocyl::of(atom());
+  return avec ? avec->fincham_full : nullptr;
+}
+
 std::map<int, AtomState> snapshot(Lammps &l)
 {
   std::map<int, AtomState> out;

@@ -38,6 +38,9 @@ class Lammps {
   LAMMPS_NS::Atom *atom() { return lmp_->atom; }
   int index_of(int tag);                                    // local index of atom tag
   double *length();                                         // per-atom rod lengths
+  // the leap-frog state of fix nve/fincham in the atom style (see AtomVecSpherocyl)
+  double **fincham_half();
+  double **fincham_full();
 
  private:
   LAMMPS_NS::LAMMPS *lmp_;

@@ -6,8 +6,6 @@
 
 #include "free_top_reference.h"
 
-#include "fix.h"
-#include "modify.h"
 #include "spherocyl_inertia.h"
 #include "spherocyl_math.h"
 
@@ -52,11 +50,7 @@ double vec_error(const double *a, const double *b)
                    (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-double **fix_array(Lammps &l, const std::string &id)
-{
-  auto *f = l.lmp()->modify->get_fix_by_id(id);
-  return f ? f->array_atom : nullptr;
-}
+constexpr int HALF_DT = 3;    // column of the timestep in fincham_half
 
 }    // namespace
 
@@ -104,25 +98,24 @@ TEST(FixNveFincham, FreeTopIsSecondOrder)
   EXPECT_LT(eq[0], 1e-3);
 }
 
-// Between steps atom->omega is the full-step value: R(q) w_body with w_body = f_ID[1-3]; the
-// axial body spin f_ID[3] stays constant; rotational energy and |L| stay put.
+// Between steps atom->omega is the full-step value: R(q) w_body with w_body the atom style's
+// fincham_full; the axial body spin fincham_full[2] stays constant; E_rot and |L| stay put.
 TEST(FixNveFincham, FullStepOmegaBetweenStepsAndConstantAxialSpin)
 {
   Lammps l;
   one_rod(l, 1e-4);
   l.cmds({"compute erot all erotate/spherocyl", "thermo_style custom step c_erot", "run 0"});
   const int i = l.index_of(1);
-  double **st = fix_array(l, "integ");
+  double **st = l.fincham_full();
   ASSERT_NE(st, nullptr);
+  // run 0 makes no step: no state yet, omega as set
+  EXPECT_EQ(l.fincham_half()[i][HALF_DT], 0.0);
+  l.cmd("run 1");
   const double spin0 = st[i][2], e0 = l.compute_scalar("erot");
-  double R[3][3], w[3];
-  quat_to_mat(l.atom()->quat[i], R);
-  body_to_space(R, st[i], w);
-  for (int k = 0; k < 3; k++) EXPECT_NEAR(w[k], WS0[k], 1e-12);
+  double w[3];
   for (int chunk = 0; chunk < 5; chunk++) {
     l.cmd("run 777");
-    quat_to_mat(l.atom()->quat[i], R);
-    body_to_space(R, st[i], w);
+    quat_rotate(l.atom()->quat[i], st[i], w);    // what the continuation check compares
     for (int k = 0; k < 3; k++) EXPECT_EQ(w[k], l.atom()->omega[i][k]);
     EXPECT_EQ(st[i][2], spin0);
     EXPECT_NEAR(l.compute_scalar("erot") / e0, 1.0, 1e-7);
@@ -167,11 +160,13 @@ TEST(FixNveFincham, SpheresMatchNveSphere)
   auto build = [](Lammps &l, const std::string &style, const std::string &fix) {
     l.cmds({"units lj", "atom_style " + style, "atom_modify map array sort 0 0",
             "lattice sc 1.0", "region b block 0 4 0 4 0 4", "create_box 1 b",
-            "create_atoms 1 box", "set group all diameter 1.0", "set group all mass 0.7",
+            "create_atoms 1 box",
+            style == "spherocyl" ? "spherocyl/set all diameter 1.0 mass 0.7"
+                                 : "set group all diameter 1.0",
+            style == "spherocyl" ? "spherocyl/set all quat/random 77" : "set group all mass 0.7",
             "velocity all create 1.0 4711 loop geom", "set group all omega 0.3 -0.2 0.5",
             "pair_style soft 1.0", "pair_coeff * * 30.0", "fix integ all " + fix,
             "timestep 0.005"});
-    if (style == "spherocyl") l.cmd("spherocyl/set all quat/random 77");
     l.cmd("run 400");
   };
   Lammps a, b;
@@ -260,7 +255,8 @@ TEST(FixNveFincham, ResetTimestepAndRunStartStopAreTransparent)
   }
 }
 
-// omega set by the user between runs is taken as the new full-step value.
+// omega set by the user between runs is taken as the new full-step value: the stored state
+// no longer matches omega, so the leap-frog starts again from it.
 TEST(FixNveFincham, OmegaSetBetweenRunsIsUsed)
 {
   Lammps l;
@@ -269,14 +265,30 @@ TEST(FixNveFincham, OmegaSetBetweenRunsIsUsed)
   const int i = l.index_of(1);
   EXPECT_EQ(l.atom()->omega[i][0], 1.0);
   EXPECT_EQ(l.atom()->omega[i][2], 3.0);
-  double R[3][3], w[3];
-  quat_to_mat(l.atom()->quat[i], R);
-  body_to_space(R, fix_array(l, "integ")[i], w);
-  for (int k = 0; k < 3; k++) EXPECT_NEAR(w[k], k + 1.0, 1e-14);
+  EXPECT_EQ(l.fincham_half()[i][HALF_DT], 0.0);    // starts from omega at the next step
   l.cmd("run 1");
   // one free step of 1e-4 s changes |omega| by O(dt^2) only
   const double n = std::sqrt(dot3(l.atom()->omega[i], l.atom()->omega[i]));
   EXPECT_NEAR(n, std::sqrt(14.0), 1e-6);
+}
+
+// A continued run keeps the state exactly; a quaternion set between runs (omega untouched)
+// restarts the leap-frog from omega, so the space-frame omega is kept, not the body frame's.
+TEST(FixNveFincham, ContinuationRule)
+{
+  Lammps l;
+  one_rod(l, 1e-4);
+  l.cmd("run 100");
+  const int i = l.index_of(1);
+  const double wh = l.fincham_half()[i][0];
+  l.cmd("run 0");
+  EXPECT_EQ(l.fincham_half()[i][HALF_DT], 1e-4);    // continues
+  EXPECT_EQ(l.fincham_half()[i][0], wh);
+  const double w[3] = {l.atom()->omega[i][0], l.atom()->omega[i][1], l.atom()->omega[i][2]};
+  l.cmds({"set atom 1 quat 0 0 1 90", "run 0"});
+  EXPECT_EQ(l.fincham_half()[i][HALF_DT], 0.0);    // restarts from omega
+  l.cmd("run 1");
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(l.atom()->omega[i][k], w[k], 1e-3 * std::fabs(w[2]));
 }
 
 // atoms created after the fix (and into rows freed by delete_atoms) start from their omega
@@ -293,14 +305,11 @@ TEST(FixNveFincham, AtomsCreatedLaterStartFromTheirOmega)
   ASSERT_EQ(l.atom()->natoms, 2);
   const int i = l.index_of(2);
   ASSERT_GE(i, 0);
-  double **st = fix_array(l, "integ");
-  EXPECT_EQ(st[i][0], 2.0);    // quat 1 0 0 0: body frame = space frame
-  EXPECT_EQ(st[i][1], -1.0);
-  EXPECT_EQ(st[i][2], 3.0);
+  EXPECT_EQ(l.fincham_half()[i][HALF_DT], 0.0);    // no state yet
   l.cmd("run 100");
   const double n = std::sqrt(dot3(l.atom()->omega[i], l.atom()->omega[i]));
   EXPECT_NEAR(n, std::sqrt(14.0), 1e-6);
-  EXPECT_EQ(st[i][2], 3.0);    // axial spin of the free rod
+  EXPECT_EQ(l.fincham_full()[i][2], 3.0);    // axial spin of the free rod (quat 1 0 0 0: w_z)
 }
 
 // fix dt/reset changes dt during the run (here every 50 steps, from 1e-3 s down to ~5e-4 s as

@@ -1,12 +1,11 @@
 // ctest-label: restart
-// fix nve/fincham keeps its staggered body-frame angular velocity through a continued run and
-// through write_restart / read_restart into a new LAMMPS instance: the per-atom state comes back
-// bit for bit and the trajectory equals the uninterrupted one. A fix with a new ID has no state
-// and restarts from omega: since the start inverts Eqs. 10-12, that costs only rounding.
+// The leap-frog state of fix nve/fincham (per-atom fields of atom_style spherocyl) goes through
+// a continued run and through write_restart / read_restart into a new LAMMPS instance: it
+// comes back bit for bit and the trajectory equals the uninterrupted one, whatever the ID of
+// the fix defined after read_restart. write_data / read_data keep only omega: the leap-frog
+// restarts from it, which inverts Eqs. 10-12 and so costs only rounding.
 #include "lammps_fixture.h"
 
-#include "fix.h"
-#include "modify.h"
 
 #include <cmath>
 #include <cstdio>
@@ -71,18 +70,19 @@ TEST(FixNveFinchamRestart, ContinuedRunEqualsOneRun)
   EXPECT_LE(max_diff(a, b), 1e-15);
 }
 
-// per-atom fix state by tag (all 7 columns)
-std::map<int, std::vector<double>> fix_state(Lammps &l, const std::string &id)
+// the atom style's leap-frog state by tag: fincham_half (4 columns) and fincham_full (3)
+std::map<int, std::vector<double>> fincham_state(Lammps &l)
 {
   std::map<int, std::vector<double>> out;
-  double **st = l.lmp()->modify->get_fix_by_id(id)->array_atom;
-  for (int i = 0; i < l.atom()->nlocal; i++) out[l.atom()->tag[i]] = std::vector<double>(st[i], st[i] + 7);
+  double **h = l.fincham_half(), **f = l.fincham_full();
+  for (int i = 0; i < l.atom()->nlocal; i++)
+    out[l.atom()->tag[i]] = {h[i][0], h[i][1], h[i][2], h[i][3], f[i][0], f[i][1], f[i][2]};
   return out;
 }
 
 TEST(FixNveFinchamRestart, RestartEqualsOneRun)
 {
-  const std::string file = temp_path("fincham.restart");
+  const std::string file = temp_path("fincham.restart"), data = temp_path("fincham.data");
   Lammps a;
   gas(a);
   a.cmd("run 1000");
@@ -90,31 +90,35 @@ TEST(FixNveFinchamRestart, RestartEqualsOneRun)
   {
     Lammps b;
     gas(b);
-    b.cmds({"run 500", "write_restart " + file});
-    written = fix_state(b, "integ");
+    b.cmds({"run 500", "write_restart " + file, "write_data " + data});
+    written = fincham_state(b);
   }
   Lammps c;
-  reopen(c, file, "integ");
-  auto read = fix_state(c, "integ");
+  reopen(c, file, "other_id");
+  auto read = fincham_state(c);
   ASSERT_EQ(read.size(), 64u);
   for (auto &[tag, v] : written)
     for (int k = 0; k < 7; k++) EXPECT_EQ(read.at(tag)[k], v[k]) << tag << " " << k;
+  EXPECT_GT(read.begin()->second[3], 0.0);    // a state of this timestep
   c.cmd("run 500");
   const double d = max_diff(a, c);
   std::printf("restart vs uninterrupted: max difference %.3e\n", d);
   EXPECT_LE(d, 1e-14);
 
-  // a fix with another ID has no stored state and restarts from omega: rounding only
+  // a data file has omega only: the leap-frog starts from it, rounding only
   Lammps e;
-  reopen(e, file, "other");
-  EXPECT_TRUE(std::isnan(fix_state(e, "other").begin()->second[6]));
+  register_test_torque(e);
+  e.cmds({"units si", "atom_style spherocyl", "atom_modify map array", "read_data " + data,
+          "fix integ all nve/fincham", "fix tq all test/torque align 2e-4", "timestep 1e-4",
+          "run 0"});
+  EXPECT_EQ(fincham_state(e).begin()->second[3], 0.0);
   e.cmd("run 500");
   const double de = max_diff(a, e);
-  std::printf("restart without the fix state: max difference %.3e\n", de);
+  std::printf("restart from the data file: max difference %.3e\n", de);
   EXPECT_LE(de, 1e-12);
 }
 
-// a restart written during a run's first steps (state pending a start) also continues exactly
+// a restart written before the first step (no state yet) also continues exactly
 TEST(FixNveFinchamRestart, RestartAfterRunZero)
 {
   const std::string file = temp_path("fincham0.restart");
@@ -130,4 +134,18 @@ TEST(FixNveFinchamRestart, RestartAfterRunZero)
   reopen(c, file, "integ");
   c.cmd("run 300");
   EXPECT_LE(max_diff(a, c), 1e-12);
+}
+
+// replicate copies each atom's state with it: the replicas turn exactly as their originals
+TEST(FixNveFinchamRestart, ReplicateCopiesTheState)
+{
+  Lammps a;
+  gas(a);
+  a.cmds({"run 200", "replicate 2 1 1", "run 0"});
+  auto st = fincham_state(a);
+  ASSERT_EQ(st.size(), 128u);
+  for (int tag = 1; tag <= 64; tag++) {
+    EXPECT_GT(st.at(tag)[3], 0.0);
+    for (int k = 0; k < 7; k++) EXPECT_EQ(st.at(tag)[k], st.at(tag + 64)[k]) << tag;
+  }
 }

@@ -14,8 +14,12 @@ using namespace SpherocylTest;
 
 namespace {
 
-using StepFn = void (*)(const double *, const double *, const double *, const double *, double,
-                        double *, double *, double *);
+using StepFn = void (*)(double *, double *, const double *, const RotorInertia &, double);
+
+RotorInertia rotor_of(const double inertia[3])
+{
+  return rotor_from_moments(inertia[0], inertia[2]);
+}
 
 // Integrates the free top to time T from the full-step w(0) as the fix does (fincham_start),
 // returns the orientation error at T and the body angular velocity error at the last full step.
@@ -23,11 +27,12 @@ void run_free_top(const FreeTop &top, double T, int nsteps, StepFn step, double 
                   double &err_w)
 {
   const double dt = T / nsteps, zero[3] = {0.0, 0.0, 0.0};
+  const RotorInertia I = rotor_of(top.inertia);
   double q[4], wh[3], wf[3];
   for (int k = 0; k < 4; k++) q[k] = top.q0[k];
-  fincham_start(top.w0, top.inertia, zero, dt, wh);
-  for (int n = 0; n < nsteps; n++) step(wh, q, top.inertia, zero, dt, wh, q, wf);
-  fincham_half_kick(wh, top.inertia, zero, dt, wf);    // w(T), as the fix's final_integrate
+  fincham_start(top.w0, zero, I, dt, wh);
+  for (int n = 0; n < nsteps; n++) step(q, wh, zero, I, dt);
+  fincham_half_kick(wh, zero, I, dt, wf);    // w(T), as the fix's final_integrate
   double qe[4], we[3];
   top.quat(T, qe);
   top.omega_body(T, we);
@@ -38,7 +43,7 @@ void run_free_top(const FreeTop &top, double T, int nsteps, StepFn step, double 
 
 const double Q0[4] = {0.8, 0.3, -0.4, 0.33};
 const double W0[3] = {1.0, 0.5, 2.0};
-// xi = 3 rod moments (PHYSICS.md), scaled: the ratio Ia / Ip = 0.178 sets the precession
+// xi = 3 rod moments (doc/physics_reference.rst), scaled: Ia / Ip = 0.178 sets the precession
 const double IP = 5.740083, IA = 1.024052;
 
 }    // namespace
@@ -58,25 +63,76 @@ TEST(FinchamKernel, QuatDerivativeIsHalfQTimesOmega)
 
 TEST(FinchamKernel, StartInvertsHalfKick)
 {
-  const double inertia[3] = {2.0, 3.0, 0.5}, torque[3] = {0.3, -0.2, 0.7}, wf[3] = {1.5, -2.0, 4.0};
+  const RotorInertia I = rotor_from_moments(2.0, 0.5);
+  const double torque[3] = {0.3, -0.2, 0.7}, wf[3] = {1.5, -2.0, 4.0};
   double wh[3], back[3];
-  fincham_start(wf, inertia, torque, 0.01, wh);
-  fincham_half_kick(wh, inertia, torque, 0.01, back);
+  fincham_start(wf, torque, I, 0.01, wh);
+  fincham_half_kick(wh, torque, I, 0.01, back);
   for (int k = 0; k < 3; k++) EXPECT_NEAR(back[k], wf[k], 1e-14);
   for (int k = 0; k < 3; k++) EXPECT_GT(std::fabs(wh[k] - wf[k]), 1e-4);    // it did move
 }
 
-TEST(FinchamKernel, OutputsMayAliasInputs)
+// The one-division RotorInertia of a spherocylinder equals 1 / I of the principal moments, and
+// its gyroscopic factor is exactly 0 for a sphere.
+TEST(FinchamKernel, RotorInertiaOfSpherocylinder)
 {
-  const double inertia[3] = {2.0, 3.0, 0.5}, torque[3] = {0.3, -0.2, 0.7};
-  double q[4] = {0.8, 0.3, -0.4, 0.33}, wh[3] = {1.5, -2.0, 4.0}, q2[4], wh2[3], wf[3], wf2[3];
+  for (double l : {0.0, 0.01, 0.0347505, 0.3}) {
+    const double m = 0.0286, r = 0.0087;
+    double I[3];
+    principal_inertia(m, r, l, I);
+    const RotorInertia ri = rotor_inertia(m, r, l);
+    EXPECT_NEAR(ri.inv_perp * I[0], 1.0, 1e-14) << l;
+    EXPECT_NEAR(ri.inv_par * I[2], 1.0, 1e-14) << l;
+    EXPECT_NEAR(ri.gyro, (I[0] - I[2]) / I[0], 1e-14) << l;
+  }
+  EXPECT_EQ(rotor_inertia(0.0286, 0.0087, 0.0).gyro, 0.0);
+}
+
+// The quaternion rotations equal the rotation matrix and its transpose.
+TEST(FinchamKernel, QuatRotateEqualsMatrix)
+{
+  double q[4] = {0.8, 0.3, -0.4, 0.33}, R[3][3], a[3], b[3], back[3];
+  const double v[3] = {0.7, -1.1, 0.4};
   quat_normalize(q);
-  fincham_step(wh, q, inertia, torque, 0.01, wh2, q2, wf);
-  fincham_step(wh, q, inertia, torque, 0.01, wh, q, wf2);
-  for (int k = 0; k < 3; k++) EXPECT_EQ(wh[k], wh2[k]);
+  quat_to_mat(q, R);
+  body_to_space(R, v, a);
+  quat_rotate(q, v, b);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(a[k], b[k], 1e-15);
+  space_to_body(R, v, a);
+  quat_rotate_inverse(q, v, b);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(a[k], b[k], 1e-15);
+  quat_rotate(q, b, back);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(back[k], v[k], 1e-15);
+}
+
+// fincham_rotate is the body-frame step between the two rotations of the torque and omega;
+// fincham_full_step is the half kick that the next step's Eqs. 10-12 repeat.
+TEST(FinchamKernel, RotateAndFullStepAreTheStepInSpace)
+{
+  const RotorInertia I = rotor_from_moments(2.0, 0.5);
+  const double ts[3] = {0.3, -0.2, 0.7}, dt = 0.01;
+  double q[4] = {0.8, 0.3, -0.4, 0.33}, wh[3] = {1.5, -2.0, 4.0};
+  quat_normalize(q);
+  double q2[4], wh2[3], tb[3], om[3], om2[3], wf[3];
+  for (int k = 0; k < 4; k++) q2[k] = q[k];
+  for (int k = 0; k < 3; k++) wh2[k] = wh[k];
+  quat_rotate_inverse(q2, ts, tb);
+  fincham_step(q2, wh2, tb, I, dt);
+  quat_rotate(q2, wh2, om2);
+  fincham_rotate(q, wh, ts, I, dt, om);
   for (int k = 0; k < 4; k++) EXPECT_EQ(q[k], q2[k]);
-  for (int k = 0; k < 3; k++) EXPECT_EQ(wf[k], wf2[k]);
+  for (int k = 0; k < 3; k++) {
+    EXPECT_EQ(wh[k], wh2[k]);
+    EXPECT_EQ(om[k], om2[k]);
+  }
   EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-15);
+  fincham_full_step(q, wh, ts, I, dt, wf, om);
+  quat_rotate_inverse(q, ts, tb);
+  double wt[3];
+  fincham_half_kick(wh, tb, I, dt, wt);
+  for (int k = 0; k < 3; k++) EXPECT_EQ(wf[k], wt[k]);
+  quat_rotate(q, wf, om2);
+  for (int k = 0; k < 3; k++) EXPECT_EQ(om[k], om2[k]);
 }
 
 // The axis precesses about L at |L| / I_perp; the error falls 4x when dt halves.
@@ -85,7 +141,7 @@ TEST(FinchamOrder, TorqueFreeTopIsSecondOrder)
   FreeTop top(IP, IA, Q0, W0);
   const double T = 10.0;
   double eq[3], ew[3];
-  for (int r = 0; r < 3; r++) run_free_top(top, T, 1000 << r, fincham_step, eq[r], ew[r]);
+  for (int r = 0; r < 3; r++) run_free_top(top, T, 1000 << r, fincham_step_variant<true>, eq[r], ew[r]);
   for (int r = 0; r < 2; r++) {
     const double oq = std::log2(eq[r] / eq[r + 1]), ow = std::log2(ew[r] / ew[r + 1]);
     std::printf("dt %g -> %g: orientation error %.3e -> %.3e (order %.3f), "
@@ -104,7 +160,7 @@ TEST(FinchamOrder, PrintedVariantIsFirstOrder)
   const double T = 10.0;
   double eq[3], ew[3];
   for (int r = 0; r < 3; r++)
-    run_free_top(top, T, 1000 << r, fincham_step_as_printed, eq[r], ew[r]);
+    run_free_top(top, T, 1000 << r, fincham_step_variant<false>, eq[r], ew[r]);
   for (int r = 0; r < 2; r++) {
     std::printf("as printed, dt %g -> %g: order %.3f (orientation), %.3f (w)\n", T / (1000 << r),
                 T / (2000 << r), std::log2(eq[r] / eq[r + 1]), std::log2(ew[r] / ew[r + 1]));
@@ -119,11 +175,12 @@ TEST(FinchamTop, AxisPrecessesAtLOverIperp)
 {
   FreeTop top(IP, IA, Q0, W0);
   const double dt = 1e-3, zero[3] = {0.0, 0.0, 0.0};
+  const RotorInertia I = rotor_of(top.inertia);
   const int nsteps = 5000;
-  double q[4], wh[3], wf[3], Lhat[3];
+  double q[4], wh[3], Lhat[3];
   for (int k = 0; k < 3; k++) Lhat[k] = top.L[k] / std::sqrt(dot3(top.L, top.L));
   for (int k = 0; k < 4; k++) q[k] = top.q0[k];
-  fincham_start(top.w0, top.inertia, zero, dt, wh);
+  fincham_start(top.w0, zero, I, dt, wh);
   auto normal_part = [&](const double qq[4], double p[3]) {
     double a[3];
     quat_to_axis(qq, a);
@@ -136,7 +193,7 @@ TEST(FinchamTop, AxisPrecessesAtLOverIperp)
   normal_part(q, p_prev);
   double max_cone_dev = 0.0;
   for (int n = 0; n < nsteps; n++) {
-    fincham_step(wh, q, top.inertia, zero, dt, wh, q, wf);
+    fincham_step(q, wh, zero, I, dt);
     double p[3], c[3], a[3];
     normal_part(q, p);
     cross3(p_prev, p, c);
@@ -160,16 +217,17 @@ TEST(FinchamTop, LongRunSpinConstantEnergyAndMomentumBounded)
   const double dt = 1e-3, zero[3] = {0.0, 0.0, 0.0};
   const int nsteps = 1000000;
   const double Omega = std::fabs(top.phidot()), x = dt * Omega;
+  const RotorInertia I = rotor_of(top.inertia);
   double q[4], wh[3], wf[3];
   for (int k = 0; k < 4; k++) q[k] = top.q0[k];
-  fincham_start(top.w0, top.inertia, zero, dt, wh);
+  fincham_start(top.w0, zero, I, dt, wh);
   const double wz = wh[2], E0 = top.energy(top.w0), L0 = std::sqrt(dot3(top.L, top.L));
   double max_dE = 0.0, max_dL = 0.0, max_dir = 0.0;
   for (int n = 0; n < nsteps; n++) {
-    fincham_step(wh, q, top.inertia, zero, dt, wh, q, wf);
+    fincham_step(q, wh, zero, I, dt);
     ASSERT_EQ(wh[2], wz);
     if (n % 1000 == 0) {
-      fincham_half_kick(wh, top.inertia, zero, dt, wf);    // w at the time of q
+      fincham_half_kick(wh, zero, I, dt, wf);    // w at the time of q
       double R[3][3], Lb[3], Ls[3];
       for (int k = 0; k < 3; k++) Lb[k] = top.inertia[k] * wf[k];
       quat_to_mat(q, R);
@@ -195,27 +253,26 @@ TEST(FinchamTop, LongRunSpinConstantEnergyAndMomentumBounded)
 TEST(FinchamTorque, ConstantTorqueAboutPrincipalAxisGivesLinearSpin)
 {
   const double inertia[3] = {IP, IP, IA}, dt = 1e-3, M = 0.37;
+  const RotorInertia I = rotor_from_moments(IP, IA);
   for (int axis = 0; axis < 3; axis++) {
     double q[4] = {1.0, 0.0, 0.0, 0.0}, w0[3] = {0.0, 0.0, 0.0}, wh[3], wf[3];
     w0[axis] = 0.5;
     // space-frame torque along the body axis; the body turns about it, so it stays there
     double Ts[3] = {0.0, 0.0, 0.0};
     Ts[axis] = M;
-    double R[3][3], tb[3];
-    quat_to_mat(q, R);
-    space_to_body(R, Ts, tb);
-    fincham_start(w0, inertia, tb, dt, wh);
+    double tb[3];
+    quat_rotate_inverse(q, Ts, tb);
+    fincham_start(w0, tb, I, dt, wh);
     const int nsteps = 4000;
     for (int n = 0; n < nsteps; n++) {
-      quat_to_mat(q, R);
-      space_to_body(R, Ts, tb);
-      fincham_step(wh, q, inertia, tb, dt, wh, q, wf);
+      quat_rotate_inverse(q, Ts, tb);
+      fincham_half_kick(wh, tb, I, dt, wf);    // w(t) of this step's Eqs. 10-12
+      fincham_step(q, wh, tb, I, dt);
       const double t = n * dt;
       EXPECT_NEAR(wf[axis], 0.5 + M / inertia[axis] * t, 1e-12 * (1.0 + M / inertia[axis] * t));
     }
-    quat_to_mat(q, R);
-    space_to_body(R, Ts, tb);
-    fincham_half_kick(wh, inertia, tb, dt, wf);
+    quat_rotate_inverse(q, Ts, tb);
+    fincham_half_kick(wh, tb, I, dt, wf);
     const double T = nsteps * dt, wexp = 0.5 + M / inertia[axis] * T;
     EXPECT_NEAR(wf[axis], wexp, 1e-12 * wexp);
     for (int k = 0; k < 3; k++)
@@ -229,17 +286,16 @@ TEST(FinchamTorque, ConstantTorqueAboutPrincipalAxisGivesLinearSpin)
 // A sphere (all moments equal) without torque keeps its space-frame w.
 TEST(FinchamSphere, FreeSphereKeepsOmega)
 {
-  const double inertia[3] = {0.4, 0.4, 0.4}, zero[3] = {0.0, 0.0, 0.0};
-  double q[4] = {0.8, 0.3, -0.4, 0.33}, ws[3] = {3.0, -1.0, 2.0}, R[3][3], wb[3], wh[3], wf[3];
+  const RotorInertia I = rotor_inertia(0.7, 0.5, 0.0);
+  const double zero[3] = {0.0, 0.0, 0.0};
+  double q[4] = {0.8, 0.3, -0.4, 0.33}, ws[3] = {3.0, -1.0, 2.0}, wb[3], wh[3];
   quat_normalize(q);
-  quat_to_mat(q, R);
-  space_to_body(R, ws, wb);
-  fincham_start(wb, inertia, zero, 0.01, wh);
+  quat_rotate_inverse(q, ws, wb);
+  fincham_start(wb, zero, I, 0.01, wh);
   for (int k = 0; k < 3; k++) EXPECT_EQ(wh[k], wb[k]);
-  for (int n = 0; n < 10000; n++) fincham_step(wh, q, inertia, zero, 0.01, wh, q, wf);
+  for (int n = 0; n < 10000; n++) fincham_step(q, wh, zero, I, 0.01);
   for (int k = 0; k < 3; k++) EXPECT_EQ(wh[k], wb[k]);
-  quat_to_mat(q, R);
   double ws2[3];
-  body_to_space(R, wh, ws2);
+  quat_rotate(q, wh, ws2);
   for (int k = 0; k < 3; k++) EXPECT_NEAR(ws2[k], ws[k], 1e-12);
 }
