@@ -15,25 +15,58 @@ AtomStyle(spherocyl/kk/host,AtomVecSpherocylKokkos);
 
 #include "atom_vec_kokkos.h"
 #include "atom_vec_spherocyl.h"
-#include "kokkos_type.h"
-#include "spherocyl_kokkos_masks.h"
+#include "spherocyl_kokkos_compat.h"
 
 namespace LAMMPS_NS {
 
-// atom_style spherocyl on Kokkos. AtomKokkos (4Feb2025) has no quaternion DualView and knows
-// nothing of the rod length, so both DualViews live here (as the dipole and spin styles keep
-// their 4-vectors in AtomKokkos): k_quat backs atom->quat, k_length backs
-// AtomVecSpherocyl::length, both regrown with the other per-atom arrays. Every pack/unpack of
-// forward comm (with and without ghost velocities), borders, exchange and sort moves them on
-// the device, and sync()/modified() honour SPHEROCYL_QUAT_MASK / SPHEROCYL_LENGTH_MASK.
+// atom_style spherocyl on Kokkos. AtomKokkos has no quaternion DualView and knows nothing of
+// the rod length, density or the integrator state, so their DualViews live here (k_quat backs
+// atom->quat, k_length/k_density AtomVecSpherocyl::length/rho, k_fincham_half/full the state).
+// Forward comm moves the quaternion (with ghost velocities also v, omega), borders the shape
+// and orientation, exchange and sort everything, all on the device. The packing of our fields
+// is one set of functors for both KOKKOS APIs (spherocyl_kokkos_compat.h): API 2 packs the
+// standard fields itself and calls our *_bonus_kokkos hooks; with API 1 our own pack methods
+// pack the standard fields and then call the same functors.
 class AtomVecSpherocylKokkos : public AtomVecKokkos, public AtomVecSpherocyl {
  public:
   AtomVecSpherocylKokkos(class LAMMPS *);
   ~AtomVecSpherocylKokkos() override;
 
+  void init() override;
   void grow(int) override;
   void grow_pointers() override;
   void sort_kokkos(Kokkos::BinSort<KeyViewType, BinOp> &Sorter) override;
+  void sync(ExecutionSpace space, spherocyl_mask_t mask) override;
+  void modified(ExecutionSpace space, spherocyl_mask_t mask) override;
+
+#if SPHEROCYL_KOKKOS_API >= 2
+  void sync_pinned(ExecutionSpace space, uint64_t mask, int async_flag = 0) override;
+  void set_size_exchange() override;
+
+  void pack_comm_bonus_kokkos(const int &n, const DAT::tdual_int_1d &list,
+                              const DAT::tdual_double_2d_lr &buf, int vel_flag = 0) override;
+  void unpack_comm_bonus_kokkos(const int &n, const int &nfirst,
+                                const DAT::tdual_double_2d_lr &buf, int vel_flag = 0) override;
+  void pack_comm_self_bonus_kokkos(const int &n, const DAT::tdual_int_1d &list,
+                                   const int nfirst) override;
+  void pack_comm_self_fused_bonus_kokkos(const int &n, const DAT::tdual_int_2d_lr &list,
+                                         const DAT::tdual_int_1d &sendnum_scan,
+                                         const DAT::tdual_int_1d &firstrecv,
+                                         const DAT::tdual_int_1d &g2l) override;
+  void pack_border_bonus_kokkos(int n, DAT::tdual_int_1d k_sendlist,
+                                DAT::tdual_double_2d_lr &buf, ExecutionSpace space,
+                                int vel_flag = 0) override;
+  void unpack_border_bonus_kokkos(const int &n, const int &nfirst,
+                                  const DAT::tdual_double_2d_lr &buf, ExecutionSpace space,
+                                  int vel_flag = 0) override;
+  void pack_exchange_bonus_kokkos(const int &nsend, DAT::tdual_double_2d_lr &buf,
+                                  DAT::tdual_int_1d k_sendlist, DAT::tdual_int_1d k_copylist,
+                                  DAT::tdual_int_1d k_copylist_bonus,
+                                  ExecutionSpace space) override;
+  void unpack_exchange_bonus_kokkos(DAT::tdual_double_2d_lr &k_buf, int nrecv,
+                                    ExecutionSpace space, DAT::tdual_int_1d &k_indices) override;
+#else
+  void sync_overlapping_device(ExecutionSpace space, unsigned int mask) override;
 
   int pack_comm_self(const int &n, const DAT::tdual_int_1d &list, const int nfirst,
                      const int &pbc_flag, const int pbc[]) override;
@@ -65,19 +98,36 @@ class AtomVecSpherocylKokkos : public AtomVecKokkos, public AtomVecSpherocyl {
   int unpack_exchange_kokkos(DAT::tdual_xfloat_2d &k_buf, int nrecv, int nlocal, int dim,
                              X_FLOAT lo, X_FLOAT hi, ExecutionSpace space,
                              DAT::tdual_int_1d &k_indices) override;
+#endif
 
-  void sync(ExecutionSpace space, unsigned int mask) override;
-  void modified(ExecutionSpace space, unsigned int mask) override;
-  void sync_overlapping_device(ExecutionSpace space, unsigned int mask) override;
+  // quaternion (w, i, j, k; body -> space), cylinder length, density and the leap-frog state,
+  // on host and device
+  tdual_spherocyl_4 k_quat, k_fincham_half;
+  tdual_spherocyl_3 k_fincham_full;
+  tdual_spherocyl_1d k_length, k_density;
 
-  // quaternion (w, i, j, k; body -> space) and cylinder length, on host and device
-  DAT::tdual_float_1d_4 k_quat;
-  DAT::tdual_float_1d k_length;
-
-  // per-atom doubles moved by one exchange (see pack_exchange_kokkos)
-  static constexpr int SIZE_EXCHANGE = 21;
+  // columns of our fields in the comm buffers, after the standard ones
+  enum Extra { EXTRA_COMM = 4, EXTRA_BORDER = 5, EXTRA_EXCHANGE = 13 };
 
  private:
+  template <class DeviceType> void pack_extra(int n, const DAT::tdual_int_1d &list,
+                                              const tdual_comm_buf &buf, int ncol, int offset,
+                                              int what);
+  template <class DeviceType> void unpack_extra(int n, int first, const tdual_comm_buf &buf,
+                                                int ncol, int offset, int what);
+  template <class DeviceType> void copy_extra_self(int n, const DAT::tdual_int_1d &list,
+                                                   int first);
+  template <class DeviceType>
+  void pack_exchange_extra(int nsend, const tdual_comm_buf &buf, int ncol, int offset,
+                           const DAT::tdual_int_1d &sendlist, const DAT::tdual_int_1d &copylist);
+  template <class DeviceType>
+  void unpack_exchange_extra(int nrecv, const tdual_comm_buf &buf, int ncol, int offset,
+                             const DAT::tdual_int_1d &indices);
+  int comm_offset(bool vel) const;
+  int border_offset(bool vel) const;
+  ExecutionSpace comm_space() const;
+
+#if SPHEROCYL_KOKKOS_API < 2
   template <class DeviceType>
   int pack_comm_impl(int n, const DAT::tdual_int_1d &list, const DAT::tdual_xfloat_2d &buf,
                      int pbc_flag, const int *pbc, bool vel);
@@ -88,6 +138,8 @@ class AtomVecSpherocylKokkos : public AtomVecKokkos, public AtomVecSpherocyl {
                        const int *pbc, bool vel);
   template <class DeviceType>
   void unpack_border_impl(int n, int nfirst, const DAT::tdual_xfloat_2d &buf, bool vel);
+  int size_exchange_standard() const;
+#endif
 };
 
 }    // namespace LAMMPS_NS

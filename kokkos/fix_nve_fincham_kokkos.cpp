@@ -2,10 +2,14 @@
    SPHEROCYL package for LAMMPS: soft spherocylinders, Kokkos variants.
 ------------------------------------------------------------------------- */
 
-// Same step order as src/fix_nve_fincham.cpp (see there):
+// The step of src/fix_nve_fincham.cpp (see there), one thread per atom:
 //  initial_integrate: v += dt/2 f/m; x += dt v; Fincham step with M(t) -> w_b(t + dt/2),
 //    q(t + dt); omega = R(q) w_b(t + dt/2).
 //  final_integrate: v += dt/2 f/m; w_b(t + dt) from Eqs. 10-12 with M(t + dt); omega = R w_b.
+//  fused_integrate (VerletKokkos, steps without output): final_integrate of this step and
+//    initial_integrate of the next in one kernel; Eqs. 10-12 of the next step recompute the
+//    full-step w of this one, so it is neither stored nor turned into omega.
+// The continuation rule and the start from omega are those of the CPU fix.
 
 #include "fix_nve_fincham_kokkos.h"
 
@@ -14,27 +18,26 @@
 #include "atom_vec_spherocyl_kokkos.h"
 #include "error.h"
 #include "force.h"
-#include "memory_kokkos.h"
 #include "spherocyl_fincham.h"
 #include "spherocyl_inertia.h"
-#include "spherocyl_kokkos_masks.h"
 #include "spherocyl_math.h"
 #include "update.h"
-
-#include <cmath>
-#include <limits>
 
 using namespace LAMMPS_NS;
 using namespace SpherocylKernel;
 
-static constexpr unsigned int SHAPE_READ =
-    RMASS_MASK | RADIUS_MASK | SPHEROCYL_LENGTH_MASK | MASK_MASK;
-static constexpr unsigned int INITIAL_READ =
-    X_MASK | V_MASK | F_MASK | OMEGA_MASK | TORQUE_MASK | SPHEROCYL_QUAT_MASK | SHAPE_READ;
-static constexpr unsigned int INITIAL_MODIFY = X_MASK | V_MASK | OMEGA_MASK | SPHEROCYL_QUAT_MASK;
-static constexpr unsigned int FINAL_READ =
-    V_MASK | F_MASK | OMEGA_MASK | TORQUE_MASK | SPHEROCYL_QUAT_MASK | SHAPE_READ;
-static constexpr unsigned int FINAL_MODIFY = V_MASK | OMEGA_MASK;
+static constexpr int HALF_DT = AtomVecSpherocyl::HALF_DT;
+
+// what the kernels read and write
+static constexpr spherocyl_mask_t SHAPE_READ = MASK_MASK | RMASS_MASK | RADIUS_MASK |
+    SPHEROCYL_SHAPE_MASK;
+static constexpr spherocyl_mask_t STEP_READ = X_MASK | V_MASK | F_MASK | OMEGA_MASK |
+    TORQUE_MASK | SPHEROCYL_QUAT_MASK | SPHEROCYL_FINCHAM_MASK | SHAPE_READ;
+static constexpr spherocyl_mask_t INITIAL_MODIFY = X_MASK | V_MASK | OMEGA_MASK |
+    SPHEROCYL_QUAT_MASK | SPHEROCYL_FINCHAM_MASK;
+static constexpr spherocyl_mask_t FINAL_MODIFY = V_MASK | OMEGA_MASK | SPHEROCYL_FINCHAM_MASK;
+static constexpr spherocyl_mask_t SETUP_READ = OMEGA_MASK | MASK_MASK | SPHEROCYL_QUAT_MASK |
+    SPHEROCYL_FINCHAM_MASK;
 
 /* ---------------------------------------------------------------------- */
 
@@ -43,78 +46,125 @@ FixNVEFinchamKokkos<DeviceType>::FixNVEFinchamKokkos(LAMMPS *lmp, int narg, char
     FixNVEFincham(lmp, narg, arg)
 {
   kokkosable = 1;
-  exchange_comm_device = sort_device = 1;
+  fuse_integrate_flag = 1;
   atomKK = (AtomKokkos *) atom;
   execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
-  datamask_read = EMPTY_MASK;      // each method syncs what it reads
+  datamask_read = EMPTY_MASK;    // each method syncs what it reads
   datamask_modify = EMPTY_MASK;
 
   if (!dynamic_cast<AtomVecSpherocylKokkos *>(atom->avec))
     error->all(FLERR, "Fix nve/fincham/kk requires atom style spherocyl/kk (atom style is {})",
                atom->atom_style);
-
-  // the CPU constructor allocated the (all-NaN: no atom has a state yet) rows with
-  // memory->grow: allocate them as a DualView instead
-  memory->destroy(state);
-  state = nullptr;
-  nmax_state = 0;
-  grow_arrays(atom->nmax);
-}
-
-template <class DeviceType> FixNVEFinchamKokkos<DeviceType>::~FixNVEFinchamKokkos()
-{
-  if (copymode) return;
-  memoryKK->destroy_kokkos(k_state, state);
-  array_atom = nullptr;
-}
-
-/* ---------------------------------------------------------------------- */
-
-template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::set_views()
-{
-  auto avecKK = dynamic_cast<AtomVecSpherocylKokkos *>(atom->avec);
-  x = atomKK->k_x.view<DeviceType>();
-  v = atomKK->k_v.view<DeviceType>();
-  omega = atomKK->k_omega.view<DeviceType>();
-  f = atomKK->k_f.view<DeviceType>();
-  torque = atomKK->k_torque.view<DeviceType>();
-  rmass = atomKK->k_rmass.view<DeviceType>();
-  radius = atomKK->k_radius.view<DeviceType>();
-  mask = atomKK->k_mask.view<DeviceType>();
-  length = avecKK->k_length.template view<DeviceType>();
-  quat = avecKK->k_quat.template view<DeviceType>();
-  d_state = k_state.template view<DeviceType>();
-  dt = update->dt;
-  dtf = 0.5 * update->dt * force->ftm2v;
-  ftm2v = force->ftm2v;
 }
 
 /* ----------------------------------------------------------------------
-   once per run, on the host: the CPU fix decides which stored states still hold
+   sync what the kernel of Tag reads, take the views, run it over the local atoms, mark what
+   it wrote
 ------------------------------------------------------------------------- */
 
-template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::setup(int vflag)
+template <class DeviceType>
+template <class Tag>
+void FixNVEFinchamKokkos<DeviceType>::launch(spherocyl_mask_t read, spherocyl_mask_t modify)
 {
-  atomKK->sync(Host, INITIAL_READ);
-  k_state.sync_host();
-  FixNVEFincham::setup(vflag);
-  k_state.modify_host();
+  atomKK->sync(execution_space, read);
+  auto avecKK = dynamic_cast<AtomVecSpherocylKokkos *>(atom->avec);
+  x = atomKK->k_x.template view<DeviceType>();
+  v = atomKK->k_v.template view<DeviceType>();
+  omega = atomKK->k_omega.template view<DeviceType>();
+  f = atomKK->k_f.template view<DeviceType>();
+  torque = atomKK->k_torque.template view<DeviceType>();
+  rmass = atomKK->k_rmass.template view<DeviceType>();
+  radius = atomKK->k_radius.template view<DeviceType>();
+  mask = atomKK->k_mask.template view<DeviceType>();
+  quat = avecKK->k_quat.template view<DeviceType>();
+  half = avecKK->k_fincham_half.template view<DeviceType>();
+  full = avecKK->k_fincham_full.template view<DeviceType>();
+  length = avecKK->k_length.template view<DeviceType>();
+  dt = update->dt;
+  dtf = 0.5 * update->dt * force->ftm2v;
+  ftm2v = force->ftm2v;
+
+  copymode = 1;
+  Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, Tag>(0, local_count()), *this);
+  copymode = 0;
+  atomKK->modified(execution_space, modify);
 }
 
-/* ---------------------------------------------------------------------- */
+template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::setup(int)
+{
+  launch<TagFinchamSetup>(SETUP_READ, SPHEROCYL_FINCHAM_MASK);
+}
 
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::initial_integrate(int)
 {
-  atomKK->sync(execution_space, INITIAL_READ);
-  k_state.template sync<DeviceType>();
-  set_views();
-  int nlocal = atom->nlocal;
-  if (igroup == atom->firstgroup) nlocal = atom->nfirst;
-  copymode = 1;
-  Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, TagFinchamInitial>(0, nlocal), *this);
-  copymode = 0;
-  atomKK->modified(execution_space, INITIAL_MODIFY);
-  k_state.template modify<DeviceType>();
+  launch<TagFinchamInitial>(STEP_READ, INITIAL_MODIFY);
+}
+
+template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::final_integrate()
+{
+  launch<TagFinchamFinal>(STEP_READ, FINAL_MODIFY);
+}
+
+template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::fused_integrate(int)
+{
+  launch<TagFinchamFused>(STEP_READ, INITIAL_MODIFY);
+}
+
+/* ----------------------------------------------------------------------
+   per-atom parts
+------------------------------------------------------------------------- */
+
+// the continuation rule: omega and the quaternion as the integrator left them
+template <class DeviceType>
+KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamSetup,
+                                                                      const int &i) const
+{
+  if (!(mask(i) & groupbit) || half(i, HALF_DT) == 0.0) return;
+  const double q[4] = {quat(i, 0), quat(i, 1), quat(i, 2), quat(i, 3)};
+  const double wf[3] = {full(i, 0), full(i, 1), full(i, 2)};
+  double w[3];
+  quat_rotate(q, wf, w);
+  if (w[0] != omega(i, 0) || w[1] != omega(i, 1) || w[2] != omega(i, 2)) half(i, HALF_DT) = 0.0;
+}
+
+template <class DeviceType>
+KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::translate_half(int i) const
+{
+  const double dtfm = dtf / rmass(i);
+  for (int k = 0; k < 3; k++) v(i, k) += dtfm * f(i, k);
+}
+
+// (re)start if needed, one Fincham step, drift, the half-step omega
+template <class DeviceType>
+KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::rotate(int i) const
+{
+  for (int k = 0; k < 3; k++) x(i, k) += dt * v(i, k);
+
+  double q[4] = {quat(i, 0), quat(i, 1), quat(i, 2), quat(i, 3)};
+  const double ts[3] = {torque(i, 0) * ftm2v, torque(i, 1) * ftm2v, torque(i, 2) * ftm2v};
+  const RotorInertia I = rotor_inertia(rmass(i), radius(i), length(i));
+  double w[3] = {half(i, 0), half(i, 1), half(i, 2)};
+  if (half(i, HALF_DT) != dt) {
+    // no state of this timestep: start from the stored full-step w or from omega
+    double wf[3], tb[3];
+    if (half(i, HALF_DT) > 0.0) {
+      for (int k = 0; k < 3; k++) wf[k] = full(i, k);
+    } else {
+      const double om[3] = {omega(i, 0), omega(i, 1), omega(i, 2)};
+      quat_rotate_inverse(q, om, wf);
+    }
+    quat_rotate_inverse(q, ts, tb);
+    fincham_start(wf, tb, I, dt, w);
+    half(i, HALF_DT) = dt;
+  }
+
+  double om[3];
+  fincham_rotate(q, w, ts, I, dt, om);
+  for (int k = 0; k < 4; k++) quat(i, k) = q[k];
+  for (int k = 0; k < 3; k++) {
+    half(i, k) = w[k];
+    omega(i, k) = om[k];
+  }
 }
 
 template <class DeviceType>
@@ -122,218 +172,39 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinch
                                                                       const int &i) const
 {
   if (!(mask(i) & groupbit)) return;
-
-  const double dtfm = dtf / rmass(i);
-  for (int k = 0; k < 3; k++) {
-    v(i, k) += dtfm * f(i, k);
-    x(i, k) += dt * v(i, k);
-  }
-
-  double q[4] = {quat(i, 0), quat(i, 1), quat(i, 2), quat(i, 3)};
-  double s[NSTATE];
-  for (int k = 0; k < NSTATE; k++) s[k] = d_state(i, k);
-
-  double R[3][3], inertia[3], tb[3];
-  const double ts[3] = {torque(i, 0), torque(i, 1), torque(i, 2)};
-  quat_to_mat(q, R);
-  principal_inertia(rmass(i), radius(i), length(i), inertia);
-  space_to_body(R, ts, tb);
-  for (int k = 0; k < 3; k++) tb[k] *= ftm2v;
-
-  // timestep changed during the run, or an atom without state (NaN): start it here, as the
-  // CPU fix's start_state() does
-  if (s[DTSTATE] != dt) {
-    if (!(s[DTSTATE] > 0.0)) {
-      const double om[3] = {omega(i, 0), omega(i, 1), omega(i, 2)};
-      space_to_body(R, om, &s[WFULL]);
-    }
-    fincham_start(&s[WFULL], inertia, tb, dt, &s[WHALF]);
-    s[DTSTATE] = dt;
-  }
-
-  fincham_step(&s[WHALF], q, inertia, tb, dt, &s[WHALF], q, &s[WFULL]);
-
-  double w[3];
-  quat_to_mat(q, R);
-  body_to_space(R, &s[WHALF], w);
-  for (int k = 0; k < 3; k++) omega(i, k) = w[k];
-  for (int k = 0; k < 4; k++) quat(i, k) = q[k];
-  for (int k = 0; k < NSTATE; k++) d_state(i, k) = s[k];
+  translate_half(i);
+  rotate(i);
 }
 
-/* ---------------------------------------------------------------------- */
-
-template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::final_integrate()
-{
-  atomKK->sync(execution_space, FINAL_READ);
-  k_state.template sync<DeviceType>();
-  set_views();
-  int nlocal = atom->nlocal;
-  if (igroup == atom->firstgroup) nlocal = atom->nfirst;
-  copymode = 1;
-  Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, TagFinchamFinal>(0, nlocal), *this);
-  copymode = 0;
-  atomKK->modified(execution_space, FINAL_MODIFY);
-  k_state.template modify<DeviceType>();
-}
-
+// atoms created during this step have no state: velocity half kick only, omega as given
 template <class DeviceType>
 KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamFinal,
                                                                       const int &i) const
 {
   if (!(mask(i) & groupbit)) return;
-
-  const double dtfm = dtf / rmass(i);
-  for (int k = 0; k < 3; k++) v(i, k) += dtfm * f(i, k);
-
+  translate_half(i);
+  if (half(i, HALF_DT) != dt) return;
   const double q[4] = {quat(i, 0), quat(i, 1), quat(i, 2), quat(i, 3)};
-  const double wh[3] = {d_state(i, WHALF + 0), d_state(i, WHALF + 1), d_state(i, WHALF + 2)};
-  const double ts[3] = {torque(i, 0), torque(i, 1), torque(i, 2)};
-  double R[3][3], inertia[3], tb[3], wf[3], w[3];
-  quat_to_mat(q, R);
-  principal_inertia(rmass(i), radius(i), length(i), inertia);
-  space_to_body(R, ts, tb);
-  for (int k = 0; k < 3; k++) tb[k] *= ftm2v;
-
-  fincham_half_kick(wh, inertia, tb, dt, wf);
-  body_to_space(R, wf, w);
+  const double w[3] = {half(i, 0), half(i, 1), half(i, 2)};
+  const double ts[3] = {torque(i, 0) * ftm2v, torque(i, 1) * ftm2v, torque(i, 2) * ftm2v};
+  double wf[3], om[3];
+  fincham_full_step(q, w, ts, rotor_inertia(rmass(i), radius(i), length(i)), dt, wf, om);
   for (int k = 0; k < 3; k++) {
-    d_state(i, WFULL + k) = wf[k];
-    omega(i, k) = w[k];
+    full(i, k) = wf[k];
+    omega(i, k) = om[k];
   }
 }
 
-/* ----------------------------------------------------------------------
-   per-atom state: host-side paths (classic exchange, restart, new atoms)
-------------------------------------------------------------------------- */
-
-template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::grow_arrays(int nmax)
-{
-  // DualView::resize keeps the contents of the last modified side: make it the device, then
-  // bring the host copy up to date and give the new rows no state (NaN), as the CPU fix does
-  k_state.sync_device();
-  k_state.modify_device();
-  memoryKK->grow_kokkos(k_state, state, nmax, NSTATE, "nve/fincham/kk:state");
-  k_state.sync_host();
-  for (int i = nmax_state; i < nmax; i++) FixNVEFincham::set_arrays(i);
-  nmax_state = nmax;
-  k_state.modify_host();
-  array_atom = state;
-}
-
-template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::copy_arrays(int i, int j, int d)
-{
-  k_state.sync_host();
-  FixNVEFincham::copy_arrays(i, j, d);
-  k_state.modify_host();
-}
-
-template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::set_arrays(int i)
-{
-  k_state.sync_host();
-  FixNVEFincham::set_arrays(i);
-  k_state.modify_host();
-}
-
-template <class DeviceType> int FixNVEFinchamKokkos<DeviceType>::pack_exchange(int i, double *buf)
-{
-  k_state.sync_host();
-  return FixNVEFincham::pack_exchange(i, buf);
-}
-
+// final of this step, initial of the next; an atom created during this step starts from its
+// omega with this torque, as the separate calls do
 template <class DeviceType>
-int FixNVEFinchamKokkos<DeviceType>::unpack_exchange(int nlocal, double *buf)
+KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamFused,
+                                                                      const int &i) const
 {
-  k_state.sync_host();
-  const int n = FixNVEFincham::unpack_exchange(nlocal, buf);
-  k_state.modify_host();
-  return n;
-}
-
-template <class DeviceType> int FixNVEFinchamKokkos<DeviceType>::pack_restart(int i, double *buf)
-{
-  k_state.sync_host();
-  return FixNVEFincham::pack_restart(i, buf);
-}
-
-template <class DeviceType>
-void FixNVEFinchamKokkos<DeviceType>::unpack_restart(int nlocal, int nth)
-{
-  k_state.sync_host();
-  FixNVEFincham::unpack_restart(nlocal, nth);
-  k_state.modify_host();
-}
-
-/* ----------------------------------------------------------------------
-   device paths: sort and exchange
-------------------------------------------------------------------------- */
-
-template <class DeviceType>
-void FixNVEFinchamKokkos<DeviceType>::sort_kokkos(Kokkos::BinSort<KeyViewType, BinOp> &Sorter)
-{
-  // AtomKokkos sorts on the device whatever this fix's execution space
-  k_state.sync_device();
-  Sorter.sort(LMPDeviceType(), k_state.d_view);
-  k_state.modify_device();
-}
-
-template <class DeviceType>
-int FixNVEFinchamKokkos<DeviceType>::pack_exchange_kokkos(const int &nsend,
-                                                          DAT::tdual_xfloat_2d &k_buf,
-                                                          DAT::tdual_int_1d k_sendlist,
-                                                          DAT::tdual_int_1d k_copylist,
-                                                          ExecutionSpace /*space*/)
-{
-  k_state.template sync<DeviceType>();
-  k_buf.template sync<DeviceType>();
-  k_sendlist.template sync<DeviceType>();
-  k_copylist.template sync<DeviceType>();
-
-  auto l_state = k_state.template view<DeviceType>();
-  auto sendlist = k_sendlist.template view<DeviceType>();
-  auto copylist = k_copylist.template view<DeviceType>();
-  typename AT::t_xfloat_1d_um buf(k_buf.template view<DeviceType>().data(),
-                                  k_buf.extent(0) * k_buf.extent(1));
-
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType>(0, nsend), KOKKOS_LAMBDA(const int &m) {
-    const int i = sendlist(m);
-    for (int k = 0; k < NSTATE; k++) buf(m * NSTATE + k) = l_state(i, k);
-    // the atom vec moved atom j into the hole i: move its state too, and leave j's row
-    // without state, as the CPU fix's copy_arrays(j, i, delflag = 1) does
-    const int j = copylist(m);
-    if (j > -1)
-      for (int k = 0; k < NSTATE; k++) {
-        l_state(i, k) = l_state(j, k);
-        l_state(j, k) = nan;
-      }
-  });
-  k_state.template modify<DeviceType>();
-  k_buf.template modify<DeviceType>();
-  return nsend * NSTATE;
-}
-
-template <class DeviceType>
-void FixNVEFinchamKokkos<DeviceType>::unpack_exchange_kokkos(DAT::tdual_xfloat_2d &k_buf,
-                                                             DAT::tdual_int_1d &k_indices,
-                                                             int nrecv, int /*nrecv1*/,
-                                                             int /*nextrarecv1*/,
-                                                             ExecutionSpace /*space*/)
-{
-  // fixed size per atom: the second neighbour's atoms follow the first's contiguously
-  k_state.template sync<DeviceType>();
-  k_indices.template sync<DeviceType>();
-  auto l_state = k_state.template view<DeviceType>();
-  auto indices = k_indices.template view<DeviceType>();
-  typename AT::t_xfloat_1d_um buf(k_buf.template view<DeviceType>().data(),
-                                  k_buf.extent(0) * k_buf.extent(1));
-
-  Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType>(0, nrecv), KOKKOS_LAMBDA(const int &m) {
-    const int i = indices(m);
-    if (i > -1)
-      for (int k = 0; k < NSTATE; k++) l_state(i, k) = buf(m * NSTATE + k);
-  });
-  k_state.template modify<DeviceType>();
+  if (!(mask(i) & groupbit)) return;
+  translate_half(i);
+  translate_half(i);
+  rotate(i);
 }
 
 namespace LAMMPS_NS {

@@ -18,7 +18,6 @@
 #include "neighbor.h"
 #include "spherocyl_contact.h"
 #include "spherocyl_inertia.h"
-#include "spherocyl_kokkos_masks.h"
 #include "spherocyl_math.h"
 #include "update.h"
 
@@ -39,7 +38,7 @@ PairSpherocylHookeKokkos<DeviceType>::PairSpherocylHookeKokkos(LAMMPS *lmp) :
   atomKK = (AtomKokkos *) atom;
   execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
   datamask_read = X_MASK | V_MASK | OMEGA_MASK | F_MASK | TORQUE_MASK | TYPE_MASK |
-      RMASS_MASK | RADIUS_MASK | SPHEROCYL_LENGTH_MASK | SPHEROCYL_QUAT_MASK | ENERGY_MASK |
+      RMASS_MASK | RADIUS_MASK | SPHEROCYL_SHAPE_MASK | SPHEROCYL_QUAT_MASK | ENERGY_MASK |
       VIRIAL_MASK;
   datamask_modify = F_MASK | TORQUE_MASK | ENERGY_MASK | VIRIAL_MASK;
 }
@@ -108,7 +107,7 @@ template <class DeviceType> double PairSpherocylHookeKokkos<DeviceType>::init_on
 {
   const double cutone = PairSpherocylHooke::init_one(i, j);
   const SpherocylHookeParams p = {kn[i][j], gfac[i][j], kt[i][j], gammat[i][j], mu[i][j]};
-  k_params.h_view(i, j) = k_params.h_view(j, i) = p;
+  k_params.view_host()(i, j) = k_params.view_host()(j, i) = p;
   k_params.modify_host();
   return cutone;
 }
@@ -153,7 +152,7 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::compute(i
   copymode = 1;
 
   // rod axes of owned and ghost atoms, once per force call
-  if ((int) d_axis.extent(0) < nall) d_axis = typename AT::t_x_array("pair:axis", atom->nmax);
+  if ((int) d_axis.extent(0) < nall) d_axis = decltype(d_axis)("pair:axis", atom->nmax);
   Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, TagPairSpherocylHookeAxes>(0, nall),
                        *this);
 
@@ -244,7 +243,7 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
     EV_FLOAT &ev) const
 {
   // j is written only by half lists, atomically with HALFTHREAD
-  Kokkos::View<F_FLOAT *[3], typename DAT::t_f_array::array_layout,
+  Kokkos::View<typename KK::t_f::data_type, typename KK::t_f::array_layout,
                typename KKDevice<DeviceType>::value,
                Kokkos::MemoryTraits<AtomicF<NEIGHFLAG>::value>>
       a_f = f, a_torque = torque;

@@ -13,9 +13,9 @@ PairStyle(spherocyl/hooke/kk/host,PairSpherocylHookeKokkos<LMPHostType>);
 #ifndef LMP_PAIR_SPHEROCYL_HOOKE_KOKKOS_H
 #define LMP_PAIR_SPHEROCYL_HOOKE_KOKKOS_H
 
-#include "kokkos_type.h"
 #include "pair_kokkos.h"
 #include "pair_spherocyl_hooke.h"
+#include "spherocyl_kokkos_compat.h"
 
 namespace LAMMPS_NS {
 
@@ -39,6 +39,7 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
  public:
   typedef DeviceType device_type;
   typedef ArrayTypes<DeviceType> AT;
+  using KK = SpherocylKK<DeviceType>;
   typedef EV_FLOAT value_type;
 
   PairSpherocylHookeKokkos(class LAMMPS *);
@@ -58,19 +59,20 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   KOKKOS_INLINE_FUNCTION void operator()(TagPairSpherocylHookeAxes, const int) const;
 
  protected:
-  typename AT::t_x_array_randomread x;
-  typename AT::t_v_array_randomread v, omega;
-  typename AT::t_f_array f, torque;
+  typename KK::t_x_const x;
+  typename KK::t_v_const v, omega;
+  typename KK::t_f f, torque;
   typename AT::t_int_1d_randomread type;
-  typename AT::t_float_1d_randomread rmass, radius, length;
-  typename AT::t_mu_array_randomread quat;
-  typename AT::t_x_array d_axis;    // space-frame rod axes of owned and ghost atoms
+  typename KK::t_float_1d_const rmass, radius;
+  spherocyl_view_t<DeviceType, tdual_spherocyl_1d> length;
+  spherocyl_view_t<DeviceType, tdual_spherocyl_4> quat;
+  Kokkos::View<double *[3], Kokkos::LayoutRight, DeviceType> d_axis;    // rod axes, owned + ghost
 
   typename AT::t_neighbors_2d d_neighbors;
   typename AT::t_int_1d_randomread d_ilist;
   typename AT::t_int_1d_randomread d_numneigh;
   typename AT::t_int_2d d_firsttouch;
-  typename AT::t_float_2d d_firstshear;
+  typename KK::t_history d_firstshear;
 
   Kokkos::DualView<SpherocylHookeParams **, Kokkos::LayoutRight, DeviceType> k_params;
   typename Kokkos::DualView<SpherocylHookeParams **, Kokkos::LayoutRight,

@@ -10,20 +10,21 @@
 #include "atom_kokkos.h"
 #include "atom_vec_spherocyl_kokkos.h"
 #include "error.h"
-#include "kokkos_type.h"
-#include "spherocyl_kokkos_masks.h"
+#include "spherocyl_kokkos_compat.h"
 
 namespace LAMMPS_NS {
 
-static constexpr unsigned int SPHEROCYL_ROTATION_READ = MASK_MASK | V_MASK | OMEGA_MASK |
-    RMASS_MASK | RADIUS_MASK | SPHEROCYL_LENGTH_MASK | SPHEROCYL_QUAT_MASK;
+static constexpr spherocyl_mask_t SPHEROCYL_ROTATION_READ = MASK_MASK | V_MASK | OMEGA_MASK |
+    RMASS_MASK | RADIUS_MASK | SPHEROCYL_SHAPE_MASK | SPHEROCYL_QUAT_MASK;
 
 template <class DeviceType> struct SpherocylRotationViews {
   using AT = ArrayTypes<DeviceType>;
+  using KK = SpherocylKK<DeviceType>;
   typename AT::t_int_1d_randomread mask;
-  typename AT::t_v_array_randomread v, omega;
-  typename AT::t_float_1d_randomread rmass, radius, length;
-  typename AT::t_mu_array_randomread quat;
+  typename KK::t_v_const v, omega;
+  typename KK::t_float_1d_const rmass, radius;
+  spherocyl_view_t<DeviceType, tdual_spherocyl_1d> length;
+  spherocyl_view_t<DeviceType, tdual_spherocyl_4> quat;
 
   // syncs the fields to DeviceType's memory space first
   SpherocylRotationViews(AtomKokkos *a, Error *error, const char *style)
