@@ -16,8 +16,7 @@
 #include "neigh_list_kokkos.h"
 #include "neigh_request.h"
 #include "neighbor.h"
-#include "spherocyl_contact.h"
-#include "spherocyl_inertia.h"
+#include "spherocyl_contact_model.h"
 #include "spherocyl_math.h"
 #include "update.h"
 
@@ -32,7 +31,8 @@ static const char DUMMY_ID[] = "NEIGH_HISTORY_SPHEROCYL_DUMMY";
 
 template <class DeviceType>
 PairSpherocylHookeKokkos<DeviceType>::PairSpherocylHookeKokkos(LAMMPS *lmp) :
-    PairSpherocylHooke(lmp), fix_historyKK(nullptr)
+    PairSpherocylHooke(lmp), d_sums("pair:sums"), d_onsets_total("pair:onsets"),
+    fix_historyKK(nullptr)
 {
   kokkosable = 1;
   atomKK = (AtomKokkos *) atom;
@@ -56,11 +56,7 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::init_styl
     error->all(FLERR, "Pair style spherocyl/hooke/kk requires atom style spherocyl/kk");
 
   // the CPU init_style() finds the history fix by ID: put the Kokkos one there first
-  int history = 0;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++)
-      if (setflag[i][j] && kt[i][j] > 0.0) history = 1;
-  if (history && !fix_history && !modify->get_fix_by_id(HISTORY_ID)) {
+  if (history_needed() && !fix_history && !modify->get_fix_by_id(HISTORY_ID)) {
     const bool device = execution_space == Device;
     modify->replace_fix(DUMMY_ID,
                         fmt::format("{} all NEIGH_HISTORY/KK/{} 3", HISTORY_ID,
@@ -85,17 +81,17 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::init_styl
   request->set_kokkos_device(std::is_same_v<DeviceType, LMPDeviceType>);
   if (neighflag == FULL) request->enable_full();
 
+  const char *why = friction_anywhere() ? "a tangential spring (kt > 0)" : "contact statistics";
   if (use_history && neighflag == FULL)
-    error->all(FLERR, "Pair style spherocyl/hooke/kk with a tangential spring (kt > 0) needs a "
-               "half neighbor list: use -pk kokkos neigh half");
+    error->all(FLERR, "Pair style spherocyl/hooke/kk with {} needs a half neighbor list: use "
+               "-pk kokkos neigh half", why);
   if (use_history && force->newton_pair)
-    error->all(FLERR, "Pair style spherocyl/hooke/kk with a tangential spring (kt > 0) needs "
-               "newton off (fix neigh/history/kk): use -pk kokkos newton off");
+    error->all(FLERR, "Pair style spherocyl/hooke/kk with {} needs newton off (fix "
+               "neigh/history/kk): use -pk kokkos newton off", why);
 
   const int n = atom->ntypes + 1;
-  if ((int) k_params.extent(0) != n)
-    k_params = Kokkos::DualView<SpherocylHookeParams **, Kokkos::LayoutRight, DeviceType>(
-        "pair:params", n, n);
+  if ((int) k_coeffs.extent(0) != n)
+    k_coeffs = decltype(k_coeffs)("pair:coeffs", n, n);
 }
 
 /* ----------------------------------------------------------------------
@@ -106,35 +102,33 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::init_styl
 template <class DeviceType> double PairSpherocylHookeKokkos<DeviceType>::init_one(int i, int j)
 {
   const double cutone = PairSpherocylHooke::init_one(i, j);
-  const SpherocylHookeParams p = {kn[i][j], gfac[i][j], kt[i][j], gammat[i][j], mu[i][j]};
-  k_params.view_host()(i, j) = k_params.view_host()(j, i) = p;
-  k_params.modify_host();
+  k_coeffs.view_host()(i, j) = k_coeffs.view_host()(j, i) = coeffs[i][j];
+  k_coeffs.modify_host();
   return cutone;
 }
 
 /* ---------------------------------------------------------------------- */
 
-template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
+template <class DeviceType>
+void PairSpherocylHookeKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
 {
   ev_init(eflag_in, vflag_in, 0);
   if (eflag_atom || vflag_atom)
     error->all(FLERR, "Pair style spherocyl/hooke/kk does not tally per-atom energy or virial");
-
-  update_history_kk = update->setupflag ? 0 : 1;
 
   atomKK->sync(execution_space, datamask_read);
   if (eflag_in || vflag_in) atomKK->modified(execution_space, datamask_modify);
   else atomKK->modified(execution_space, F_MASK | TORQUE_MASK);
 
   auto avecKK = dynamic_cast<AtomVecSpherocylKokkos *>(atom->avec);
-  x = atomKK->k_x.view<DeviceType>();
-  v = atomKK->k_v.view<DeviceType>();
-  omega = atomKK->k_omega.view<DeviceType>();
-  f = atomKK->k_f.view<DeviceType>();
-  torque = atomKK->k_torque.view<DeviceType>();
-  type = atomKK->k_type.view<DeviceType>();
-  rmass = atomKK->k_rmass.view<DeviceType>();
-  radius = atomKK->k_radius.view<DeviceType>();
+  x = atomKK->k_x.template view<DeviceType>();
+  v = atomKK->k_v.template view<DeviceType>();
+  omega = atomKK->k_omega.template view<DeviceType>();
+  f = atomKK->k_f.template view<DeviceType>();
+  torque = atomKK->k_torque.template view<DeviceType>();
+  type = atomKK->k_type.template view<DeviceType>();
+  rmass = atomKK->k_rmass.template view<DeviceType>();
+  radius = atomKK->k_radius.template view<DeviceType>();
   length = avecKK->k_length.template view<DeviceType>();
   quat = avecKK->k_quat.template view<DeviceType>();
 
@@ -142,12 +136,17 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::compute(i
   nall = atom->nlocal + atom->nghost;
   newton_pair_kk = force->newton_pair;
   for (int k = 0; k < 4; k++) special_lj_kk[k] = force->special_lj[k];
-  dt_kk = dt;
-  damping_effective = (damping_mode == DAMP_EFFECTIVE) ? 1 : 0;
-  limit_damping_kk = limit_damping;
+  settings_kk = contact_settings(update->setupflag ? 0 : 1);
 
-  k_params.template sync<DeviceType>();
-  d_params = k_params.template view<DeviceType>();
+  k_coeffs.template sync<DeviceType>();
+  d_coeffs = k_coeffs.template view<DeviceType>();
+
+  if (stats_peratom) {
+    if ((int) k_count.extent(0) < nall) k_count = decltype(k_count)("pair:contact_count", atom->nmax);
+    d_count = k_count.template view<DeviceType>();
+    Kokkos::deep_copy(d_count, 0.0);
+    k_count.template modify<DeviceType>();
+  }
 
   copymode = 1;
 
@@ -169,26 +168,32 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::compute(i
     d_firstshear = fix_historyKK->k_firstvalue.template view<DeviceType>();
   }
 
-  EV_FLOAT ev;
-  const int evflag_kk = (eflag_global || vflag_global) ? 1 : 0;
+  SpherocylPairSums sums;
+  const int ev = (eflag_global || vflag_global) ? 1 : 0;
   if (neighflag == FULL) {
-    if (evflag_kk) launch<FULL, 0, 1>(inum, ev);
-    else launch<FULL, 0, 0>(inum, ev);
+    if (ev) launch<FULL, 0, 0, 1>(inum, sums);
+    else launch<FULL, 0, 0, 0>(inum, sums);
   } else if (neighflag == HALFTHREAD) {
-    if (use_history) {
-      if (evflag_kk) launch<HALFTHREAD, 1, 1>(inum, ev);
-      else launch<HALFTHREAD, 1, 0>(inum, ev);
+    if (stats_flag) {
+      if (ev) launch<HALFTHREAD, 1, 1, 1>(inum, sums);
+      else launch<HALFTHREAD, 1, 1, 0>(inum, sums);
+    } else if (use_history) {
+      if (ev) launch<HALFTHREAD, 1, 0, 1>(inum, sums);
+      else launch<HALFTHREAD, 1, 0, 0>(inum, sums);
     } else {
-      if (evflag_kk) launch<HALFTHREAD, 0, 1>(inum, ev);
-      else launch<HALFTHREAD, 0, 0>(inum, ev);
+      if (ev) launch<HALFTHREAD, 0, 0, 1>(inum, sums);
+      else launch<HALFTHREAD, 0, 0, 0>(inum, sums);
     }
   } else {
-    if (use_history) {
-      if (evflag_kk) launch<HALF, 1, 1>(inum, ev);
-      else launch<HALF, 1, 0>(inum, ev);
+    if (stats_flag) {
+      if (ev) launch<HALF, 1, 1, 1>(inum, sums);
+      else launch<HALF, 1, 1, 0>(inum, sums);
+    } else if (use_history) {
+      if (ev) launch<HALF, 1, 0, 1>(inum, sums);
+      else launch<HALF, 1, 0, 0>(inum, sums);
     } else {
-      if (evflag_kk) launch<HALF, 0, 1>(inum, ev);
-      else launch<HALF, 0, 0>(inum, ev);
+      if (ev) launch<HALF, 0, 0, 1>(inum, sums);
+      else launch<HALF, 0, 0, 0>(inum, sums);
     }
   }
 
@@ -196,28 +201,48 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::compute(i
     fix_historyKK->k_firstflag.template modify<DeviceType>();
     fix_historyKK->k_firstvalue.template modify<DeviceType>();
   }
+  if (stats_peratom) k_count.template modify<DeviceType>();
 
   copymode = 0;
 
-  if (eflag_global) eng_vdwl += ev.evdwl;
+  if (eflag_global) eng_vdwl += sums.ev.evdwl;
   if (vflag_global)
-    for (int k = 0; k < 6; k++) virial[k] += ev.v[k];
+    for (int k = 0; k < 6; k++) virial[k] += sums.ev.v[k];
 }
 
+/* ----------------------------------------------------------------------
+   one launch of the contact loop: a plain loop, or a reduction for energy/virial (to the
+   host, as LAMMPS's pair styles) or for the contact statistics only (into a device view,
+   then added to the device's running total of onsets: no host round trip)
+------------------------------------------------------------------------- */
+
 template <class DeviceType>
-template <int NEIGHFLAG, int HISTORY, int EVFLAG>
-void PairSpherocylHookeKokkos<DeviceType>::launch(int inum, EV_FLOAT &ev)
+template <int NEIGHFLAG, int HISTORY, int STATS, int EVFLAG>
+void PairSpherocylHookeKokkos<DeviceType>::launch(int inum, SpherocylPairSums &sums)
 {
   // a full list never writes j, whatever newton says
-  if (NEIGHFLAG != FULL && newton_pair_kk) {
-    using Tag = TagPairSpherocylHookeCompute<NEIGHFLAG, 1, HISTORY, EVFLAG>;
-    if (EVFLAG) Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, Tag>(0, inum), *this, ev);
-    else Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, Tag>(0, inum), *this);
-  } else {
-    using Tag = TagPairSpherocylHookeCompute<NEIGHFLAG, 0, HISTORY, EVFLAG>;
-    if (EVFLAG) Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, Tag>(0, inum), *this, ev);
-    else Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, Tag>(0, inum), *this);
-  }
+  auto run = [&](auto tag) {
+    using Tag = decltype(tag);
+    auto policy = Kokkos::RangePolicy<DeviceType, Tag>(0, inum);
+    if (EVFLAG) {
+      Kokkos::parallel_reduce(policy, *this, sums);
+      if (STATS) Kokkos::deep_copy(d_sums, sums);
+    } else if (STATS) {
+      Kokkos::parallel_reduce(policy, *this, d_sums);
+    } else {
+      Kokkos::parallel_for(policy, *this);
+    }
+    if (STATS) {
+      auto s = d_sums;
+      auto total = d_onsets_total;
+      Kokkos::parallel_for(
+          Kokkos::RangePolicy<DeviceType>(0, 1), KOKKOS_LAMBDA(const int) { total() += s().onsets; });
+    }
+  };
+  if (NEIGHFLAG != FULL && newton_pair_kk)
+    run(TagPairSpherocylHookeCompute<NEIGHFLAG, 1, HISTORY, STATS, EVFLAG>());
+  else
+    run(TagPairSpherocylHookeCompute<NEIGHFLAG, 0, HISTORY, STATS, EVFLAG>());
 }
 
 /* ---------------------------------------------------------------------- */
@@ -232,93 +257,76 @@ PairSpherocylHookeKokkos<DeviceType>::operator()(TagPairSpherocylHookeAxes, cons
   for (int k = 0; k < 3; k++) d_axis(i, k) = a[k];
 }
 
+// a pair seen by two loops (full list; newton off with j a ghost) counts half in each
+template <class DeviceType>
+template <int NEIGHFLAG, int NEWTON_PAIR>
+KOKKOS_INLINE_FUNCTION double PairSpherocylHookeKokkos<DeviceType>::pair_weight(int j) const
+{
+  if (NEIGHFLAG == FULL) return 0.5;
+  if (NEWTON_PAIR) return 1.0;
+  return (j < nlocal) ? 1.0 : 0.5;
+}
+
 /* ----------------------------------------------------------------------
    all contacts of owned rod ii: the loop of PairSpherocylHooke::compute()
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
-template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int EVFLAG>
+template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int STATS, int EVFLAG>
 KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
-    TagPairSpherocylHookeCompute<NEIGHFLAG, NEWTON_PAIR, HISTORY, EVFLAG>, const int ii,
-    EV_FLOAT &ev) const
+    TagPairSpherocylHookeCompute<NEIGHFLAG, NEWTON_PAIR, HISTORY, STATS, EVFLAG>, const int ii,
+    SpherocylPairSums &sums) const
 {
   // j is written only by half lists, atomically with HALFTHREAD
   Kokkos::View<typename KK::t_f::data_type, typename KK::t_f::array_layout,
                typename KKDevice<DeviceType>::value,
                Kokkos::MemoryTraits<AtomicF<NEIGHFLAG>::value>>
       a_f = f, a_torque = torque;
+  Kokkos::View<double *, Kokkos::LayoutRight, typename KKDevice<DeviceType>::value,
+               Kokkos::MemoryTraits<AtomicF<NEIGHFLAG>::value>>
+      a_count = d_count;
 
   const int i = d_ilist[ii];
-  const double xi[3] = {x(i, 0), x(i, 1), x(i, 2)};
-  const double ai[3] = {d_axis(i, 0), d_axis(i, 1), d_axis(i, 2)};
-  const double vi[3] = {v(i, 0), v(i, 1), v(i, 2)};
-  const double wi[3] = {omega(i, 0), omega(i, 1), omega(i, 2)};
-  const double li = length(i), hi = 0.5 * li, ri = radius(i), mi = rmass(i);
+  ContactRod ri;
+  for (int k = 0; k < 3; k++) {
+    ri.x[k] = x(i, k);
+    ri.axis[k] = d_axis(i, k);
+    ri.v[k] = v(i, k);
+    ri.omega[k] = omega(i, k);
+  }
+  ri.half_length = 0.5 * length(i);
+  ri.radius = radius(i);
+  ri.mass = rmass(i);
   const int itype = type(i);
   const int jnum = d_numneigh[i];
 
-  double fi[3] = {0.0, 0.0, 0.0}, ti[3] = {0.0, 0.0, 0.0};
+  double fi[3] = {0.0, 0.0, 0.0}, ti[3] = {0.0, 0.0, 0.0}, count_i = 0.0;
 
   for (int jj = 0; jj < jnum; jj++) {
     int j = d_neighbors(i, jj);
     const double factor_lj = special_lj_kk[j >> SBBITS & 3];
     j &= NEIGHMASK;
+    const ContactCoeffs c = d_coeffs(itype, type(j));
 
-    const double xj[3] = {x(j, 0), x(j, 1), x(j, 2)};
-    const double dx[3] = {xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]};
-    const double lj = length(j), hj = 0.5 * lj, rj = radius(j);
-
-    // bounding spheres first: most listed pairs of a gas are apart, skip their other loads
-    ContactGeom g;
-    bool touching = factor_lj != 0.0 && !bounding_spheres_apart(dx, hi + ri, hj + rj);
-    if (touching) {
-      const double aj[3] = {d_axis(j, 0), d_axis(j, 1), d_axis(j, 2)};
-      touching = contact_geometry(xi, ai, hi, ri, xj, aj, hj, rj, g);
-    }
-    if (!touching) {
-      if (HISTORY) {
-        d_firsttouch(i, jj) = 0;
-        for (int k = 0; k < 3; k++) d_firstshear(i, 3 * jj + k) = 0.0;
-      }
-      continue;
-    }
-
-    const SpherocylHookeParams p = d_params(itype, type(j));
-    const double mj = rmass(j);
-
-    const double aj[3] = {d_axis(j, 0), d_axis(j, 1), d_axis(j, 2)};
-    const double gamman = contact_damping(damping_effective, p.gfac, p.kn, g, mi, ri, li, ai,
-                                          rmass(j), rj, lj, aj);
-
-    ContactParams cp;
-    cp.kn = p.kn;
-    cp.gamman = gamman;
-    cp.kt = p.kt;
-    cp.gammat = p.gammat;
-    cp.mu = p.mu;
-    cp.dt = dt_kk;
-    cp.limit_damping = limit_damping_kk;
-    cp.update_history = update_history_kk;
-
+    // the spring of a pair apart is zero (fix neigh/history starts new pairs so too): load
+    // and store it only for pairs that touch or touched
+    const bool was_touching = HISTORY && d_firsttouch(i, jj);
+    const bool spring = HISTORY && c.kt > 0.0;
     double sh[3] = {0.0, 0.0, 0.0};
-    double *shear = nullptr;
+    if (spring && was_touching)
+      for (int k = 0; k < 3; k++) sh[k] = d_firstshear(i, 3 * jj + k);
+
+    ContactResult res;
+    const bool touching = spherocyl_contact(ri, ViewRod{this, j}, c, settings_kk, factor_lj,
+                                            spring ? sh : nullptr, res);
     if (HISTORY) {
-      d_firsttouch(i, jj) = 1;
-      if (p.kt > 0.0) {
-        for (int k = 0; k < 3; k++) sh[k] = d_firstshear(i, 3 * jj + k);
-        shear = sh;
-      }
+      if (touching != was_touching) d_firsttouch(i, jj) = touching ? 1 : 0;
+      if (spring && (touching || was_touching))
+        for (int k = 0; k < 3; k++) d_firstshear(i, 3 * jj + k) = sh[k];
     }
+    if (!touching) continue;
 
-    const double vj[3] = {v(j, 0), v(j, 1), v(j, 2)};
-    const double wj[3] = {omega(j, 0), omega(j, 1), omega(j, 2)};
-    ContactForce cf;
-    hooke_force(g, vi, wi, vj, wj, cp, shear, cf);
-    if (HISTORY && shear)
-      for (int k = 0; k < 3; k++) d_firstshear(i, 3 * jj + k) = sh[k];
-
-    if (factor_lj != 1.0) scale_contact(cf, factor_lj);
-
+    const ContactForce &cf = res.cf;
     for (int k = 0; k < 3; k++) {
       fi[k] += cf.f[k];
       ti[k] += cf.torque_i[k];
@@ -329,50 +337,67 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
         a_torque(j, k) += cf.torque_j[k];
       }
     }
-    if (EVFLAG) tally<NEIGHFLAG, NEWTON_PAIR>(ev, j, cf.energy, cf.f, dx);
+    const double w = pair_weight<NEIGHFLAG, NEWTON_PAIR>(j);
+    if (STATS) {
+      ContactStats st = {0.0, 0.0, 0.0};
+      count_contact(st, w, was_touching || !settings_kk.update_history, res.g.delta, ri.radius,
+                    radius(j));
+      sums.contacts += st.contacts;
+      sums.onsets += st.onsets;
+      sums.overlap += st.overlap;
+      if (stats_peratom) {
+        count_i += 1.0;
+        if (NEIGHFLAG != FULL && j < nlocal) a_count(j) += 1.0;
+      }
+    }
+    if (EVFLAG) {
+      const double dx[3] = {ri.x[0] - x(j, 0), ri.x[1] - x(j, 1), ri.x[2] - x(j, 2)};
+      if (eflag_global) sums.ev.evdwl += w * cf.energy;
+      if (vflag_global) {
+        sums.ev.v[0] += w * dx[0] * cf.f[0];
+        sums.ev.v[1] += w * dx[1] * cf.f[1];
+        sums.ev.v[2] += w * dx[2] * cf.f[2];
+        sums.ev.v[3] += w * dx[0] * cf.f[1];
+        sums.ev.v[4] += w * dx[0] * cf.f[2];
+        sums.ev.v[5] += w * dx[1] * cf.f[2];
+      }
+    }
   }
 
   for (int k = 0; k < 3; k++) {
     a_f(i, k) += fi[k];
     a_torque(i, k) += ti[k];
   }
+  if (STATS && stats_peratom) a_count(i) += count_i;
 }
 
 template <class DeviceType>
-template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int EVFLAG>
+template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int STATS, int EVFLAG>
 KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
-    TagPairSpherocylHookeCompute<NEIGHFLAG, NEWTON_PAIR, HISTORY, EVFLAG>, const int ii) const
+    TagPairSpherocylHookeCompute<NEIGHFLAG, NEWTON_PAIR, HISTORY, STATS, EVFLAG>,
+    const int ii) const
 {
-  EV_FLOAT ev;
-  this->template operator()<NEIGHFLAG, NEWTON_PAIR, HISTORY, EVFLAG>(
-      TagPairSpherocylHookeCompute<NEIGHFLAG, NEWTON_PAIR, HISTORY, EVFLAG>(), ii, ev);
+  SpherocylPairSums sums;
+  this->template operator()<NEIGHFLAG, NEWTON_PAIR, HISTORY, STATS, EVFLAG>(
+      TagPairSpherocylHookeCompute<NEIGHFLAG, NEWTON_PAIR, HISTORY, STATS, EVFLAG>(), ii, sums);
 }
 
 /* ----------------------------------------------------------------------
-   global energy and centre-centre virial, as Pair::ev_tally_xyz of the CPU style; a full list
-   sees every contact twice
+   the statistics, read from the device when a compute asks (output steps only)
 ------------------------------------------------------------------------- */
 
-template <class DeviceType>
-template <int NEIGHFLAG, int NEWTON_PAIR>
-KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::tally(EV_FLOAT &ev, int j,
-                                                                       double energy,
-                                                                       const double fo[3],
-                                                                       const double del[3]) const
+template <class DeviceType> ContactStats PairSpherocylHookeKokkos<DeviceType>::contact_stats()
 {
-  double fac;
-  if (NEIGHFLAG == FULL) fac = 0.5;
-  else if (NEWTON_PAIR) fac = 1.0;
-  else fac = (j < nlocal) ? 1.0 : 0.5;
-  if (eflag_global) ev.evdwl += fac * energy;
-  if (vflag_global) {
-    ev.v[0] += fac * del[0] * fo[0];
-    ev.v[1] += fac * del[1] * fo[1];
-    ev.v[2] += fac * del[2] * fo[2];
-    ev.v[3] += fac * del[0] * fo[1];
-    ev.v[4] += fac * del[0] * fo[2];
-    ev.v[5] += fac * del[1] * fo[2];
-  }
+  auto h_sums = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d_sums);
+  auto h_total = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d_onsets_total);
+  return {h_sums().contacts, h_total(), h_sums().overlap};
+}
+
+template <class DeviceType> double *PairSpherocylHookeKokkos<DeviceType>::contact_counts()
+{
+  if (!stats_peratom || k_count.extent(0) == 0) return nullptr;
+  k_count.sync_host();
+  return k_count.view_host().data();
 }
 
 namespace LAMMPS_NS {

@@ -21,42 +21,68 @@ namespace LAMMPS_NS {
 
 template <class DeviceType> class FixNeighHistoryKokkos;
 
-template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int EVFLAG>
+template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int STATS, int EVFLAG>
 struct TagPairSpherocylHookeCompute {};
 struct TagPairSpherocylHookeAxes {};
 
-// per type pair, on the device
-struct SpherocylHookeParams {
-  double kn, gfac, kt, gammat, mu;
+// what one force call sums over the contacts: energy and virial (EV_FLOAT) and the contact
+// statistics (SpherocylKernel::ContactStats)
+struct SpherocylPairSums {
+  EV_FLOAT ev;
+  double contacts = 0.0, onsets = 0.0, overlap = 0.0;
+  KOKKOS_INLINE_FUNCTION void operator+=(const SpherocylPairSums &o)
+  {
+    ev += o.ev;
+    contacts += o.contacts;
+    onsets += o.onsets;
+    overlap += o.overlap;
+  }
 };
 
 // pair_style spherocyl/hooke on Kokkos: one thread per owned rod loops over its neighbours and
-// calls the same SpherocylKernel::contact_geometry / hooke_force as the CPU style. Full lists
-// (no atomics, each contact twice) and half lists (atomics on j, each contact once) are both
-// supported for the frictionless case; the tangential history (fix neigh/history/kk) needs a
-// half list with newton off, as gran/hooke/history/kk does.
+// calls the per-contact kernel of the CPU style (SpherocylKernel::spherocyl_contact). Full
+// lists (no atomics, each contact twice) and half lists (atomics on j, each contact once) for
+// frictionless contacts; the contact history (fix neigh/history/kk: friction, contact
+// statistics) needs a half list with newton off, as gran/hooke/history/kk does. The contact
+// statistics stay on the device: reduced into a device view every force call, read by the
+// compute only when it is invoked.
 template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocylHooke {
  public:
   typedef DeviceType device_type;
   typedef ArrayTypes<DeviceType> AT;
   using KK = SpherocylKK<DeviceType>;
-  typedef EV_FLOAT value_type;
+  typedef SpherocylPairSums value_type;
 
   PairSpherocylHookeKokkos(class LAMMPS *);
   ~PairSpherocylHookeKokkos() override;
   void compute(int, int) override;
   void init_style() override;
   double init_one(int, int) override;
+  SpherocylKernel::ContactStats contact_stats() override;
+  double *contact_counts() override;
 
-  template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int EVFLAG>
+  template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int STATS, int EVFLAG>
   KOKKOS_INLINE_FUNCTION void
-  operator()(TagPairSpherocylHookeCompute<NEIGHFLAG, NEWTON_PAIR, HISTORY, EVFLAG>, const int,
-             EV_FLOAT &) const;
-  template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int EVFLAG>
+  operator()(TagPairSpherocylHookeCompute<NEIGHFLAG, NEWTON_PAIR, HISTORY, STATS, EVFLAG>,
+             const int, SpherocylPairSums &) const;
+  template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int STATS, int EVFLAG>
   KOKKOS_INLINE_FUNCTION void
-  operator()(TagPairSpherocylHookeCompute<NEIGHFLAG, NEWTON_PAIR, HISTORY, EVFLAG>,
+  operator()(TagPairSpherocylHookeCompute<NEIGHFLAG, NEWTON_PAIR, HISTORY, STATS, EVFLAG>,
              const int) const;
   KOKKOS_INLINE_FUNCTION void operator()(TagPairSpherocylHookeAxes, const int) const;
+
+  // rod j of a contact, read from the views on demand (see SpherocylKernel::spherocyl_contact)
+  struct ViewRod {
+    const PairSpherocylHookeKokkos *p;
+    int j;
+    KOKKOS_INLINE_FUNCTION double x(int k) const { return p->x(j, k); }
+    KOKKOS_INLINE_FUNCTION double half_length() const { return 0.5 * p->length(j); }
+    KOKKOS_INLINE_FUNCTION double radius() const { return p->radius(j); }
+    KOKKOS_INLINE_FUNCTION double axis(int k) const { return p->d_axis(j, k); }
+    KOKKOS_INLINE_FUNCTION double v(int k) const { return p->v(j, k); }
+    KOKKOS_INLINE_FUNCTION double omega(int k) const { return p->omega(j, k); }
+    KOKKOS_INLINE_FUNCTION double mass() const { return p->rmass(j); }
+  };
 
  protected:
   typename KK::t_x_const x;
@@ -66,7 +92,7 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   typename KK::t_float_1d_const rmass, radius;
   spherocyl_view_t<DeviceType, tdual_spherocyl_1d> length;
   spherocyl_view_t<DeviceType, tdual_spherocyl_4> quat;
-  Kokkos::View<double *[3], Kokkos::LayoutRight, DeviceType> d_axis;    // rod axes, owned + ghost
+  Kokkos::View<double *[3], Kokkos::LayoutRight, DeviceType> d_axis;    // owned + ghost rods
 
   typename AT::t_neighbors_2d d_neighbors;
   typename AT::t_int_1d_randomread d_ilist;
@@ -74,19 +100,26 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   typename AT::t_int_2d d_firsttouch;
   typename KK::t_history d_firstshear;
 
-  Kokkos::DualView<SpherocylHookeParams **, Kokkos::LayoutRight, DeviceType> k_params;
-  typename Kokkos::DualView<SpherocylHookeParams **, Kokkos::LayoutRight,
-                            DeviceType>::t_dev d_params;
+  Kokkos::DualView<SpherocylKernel::ContactCoeffs **, Kokkos::LayoutRight, DeviceType> k_coeffs;
+  typename Kokkos::DualView<SpherocylKernel::ContactCoeffs **, Kokkos::LayoutRight,
+                            DeviceType>::t_dev d_coeffs;
 
-  int neighflag, newton_pair_kk, nlocal, nall, update_history_kk, damping_effective;
-  int limit_damping_kk;
-  double dt_kk, special_lj_kk[4];
+  // contact statistics on the device: the last force call's sums, the onsets since counting
+  // began (d_onsets_total), the contacts of each atom
+  Kokkos::View<SpherocylPairSums, DeviceType> d_sums;
+  Kokkos::View<double, DeviceType> d_onsets_total;
+  Kokkos::DualView<double *, Kokkos::LayoutRight, DeviceType> k_count;
+  typename Kokkos::DualView<double *, Kokkos::LayoutRight, DeviceType>::t_dev d_count;
+
+  SpherocylKernel::ContactSettings settings_kk;
+  int neighflag, newton_pair_kk, nlocal, nall;
+  double special_lj_kk[4];
   FixNeighHistoryKokkos<DeviceType> *fix_historyKK;
 
-  template <int NEIGHFLAG, int HISTORY, int EVFLAG> void launch(int inum, EV_FLOAT &ev);
+  template <int NEIGHFLAG, int HISTORY, int STATS, int EVFLAG>
+  void launch(int inum, SpherocylPairSums &sums);
   template <int NEIGHFLAG, int NEWTON_PAIR>
-  KOKKOS_INLINE_FUNCTION void tally(EV_FLOAT &ev, int j, double energy, const double fo[3],
-                                    const double del[3]) const;
+  KOKKOS_INLINE_FUNCTION double pair_weight(int j) const;
 };
 
 }    // namespace LAMMPS_NS

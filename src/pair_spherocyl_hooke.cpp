@@ -12,6 +12,7 @@
 #include "fix_dummy.h"
 #include "fix_neigh_history.h"
 #include "force.h"
+#include "math_const.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -21,23 +22,64 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 using namespace LAMMPS_NS;
 using namespace SpherocylKernel;
+using MathConst::DEG2RAD;
 
 // one fix neigh/history per simulation (pair_style replaces the previous instance)
 static const char HISTORY_ID[] = "NEIGH_HISTORY_SPHEROCYL";
 static const char DUMMY_ID[] = "NEIGH_HISTORY_SPHEROCYL_DUMMY";
 static constexpr int SIZE_HISTORY = 3;
-enum { KN = 0, EN, KT, GAMMAT, MU };
+// default near-parallel blend angle of the contact point (degrees)
+static constexpr double PARALLEL_ANGLE_DEFAULT = 5.0;
+// time step limits in shortest collision times: a warning above the first, an error above
+// the second (timestep_check no: a warning)
+static constexpr double DT_WARN = 0.1, DT_ERROR = 0.5;
+
+namespace {
+
+// rod j of a contact, read from the CPU per-atom arrays on demand (spherocyl_contact)
+struct AtomRod {
+  double *const *px, *const *paxis, *const *pv, *const *pomega;
+  const double *pradius, *plength, *pmass;
+  int j;
+  double x(int k) const { return px[j][k]; }
+  double half_length() const { return 0.5 * plength[j]; }
+  double radius() const { return pradius[j]; }
+  double axis(int k) const { return paxis[j][k]; }
+  double v(int k) const { return pv[j][k]; }
+  double omega(int k) const { return pomega[j][k]; }
+  double mass() const { return pmass[j]; }
+};
+
+ContactRod contact_rod(double **x, double **axis, double **v, double **omega,
+                       const double *radius, const double *length, const double *rmass, int i)
+{
+  ContactRod r;
+  for (int k = 0; k < 3; k++) {
+    r.x[k] = x[i][k];
+    r.axis[k] = axis[i][k];
+    r.v[k] = v[i][k];
+    r.omega[k] = omega[i][k];
+  }
+  r.half_length = 0.5 * length[i];
+  r.radius = radius[i];
+  r.mass = rmass[i];
+  return r;
+}
+
+}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairSpherocylHooke::PairSpherocylHooke(LAMMPS *lmp) :
-    Pair(lmp), kn(nullptr), en(nullptr), kt(nullptr), gammat(nullptr), mu(nullptr),
-    gfac(nullptr), cut(nullptr), extent_type(nullptr), damping_mode(DAMP_REDUCED),
-    limit_damping(0), use_history(0), dt(0.0), axis(nullptr), nmax_axis(0),
-    fix_dummy(nullptr), fix_history(nullptr), avec(nullptr), neighprev(0)
+    Pair(lmp), coeffs(nullptr), cut(nullptr), extent_type(nullptr), damping_mode(DAMP_REDUCED),
+    limit_damping(0), parallel_angle(PARALLEL_ANGLE_DEFAULT), timestep_check(1), use_history(0),
+    dt(0.0), stats_flag(0), stats_peratom(0), stats_now{0.0, 0.0, 0.0}, onsets_total(0.0),
+    contact_count(nullptr), nmax_count(0), axis(nullptr), nmax_axis(0), fix_dummy(nullptr),
+    fix_history(nullptr), avec(nullptr), neighprev(0)
 {
   single_enable = 1;
   restartinfo = 1;
@@ -45,6 +87,7 @@ PairSpherocylHooke::PairSpherocylHooke(LAMMPS *lmp) :
   no_virial_fdotr_compute = 1;    // forces are not central; tally the centre-centre virial
   centroidstressflag = CENTROID_NOTAVAIL;
   finitecutflag = 0;              // cutoffs come from init_one, not from atom->radius
+  comm_reverse = 1;               // per-atom contact counts of ghosts (newton on)
 
   // fx fy fz (total on i), fn, ft, delta, cx cy cz (contact point), nx ny nz
   single_extra = 12;
@@ -67,16 +110,12 @@ PairSpherocylHooke::~PairSpherocylHooke()
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
-    memory->destroy(kn);
-    memory->destroy(en);
-    memory->destroy(kt);
-    memory->destroy(gammat);
-    memory->destroy(mu);
-    memory->destroy(gfac);
+    memory->destroy(coeffs);
     memory->destroy(cut);
     delete[] extent_type;
   }
   memory->destroy(axis);
+  memory->destroy(contact_count);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -89,12 +128,7 @@ void PairSpherocylHooke::allocate()
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) setflag[i][j] = 0;
   memory->create(cutsq, n, n, "pair:cutsq");
-  memory->create(kn, n, n, "pair:kn");
-  memory->create(en, n, n, "pair:en");
-  memory->create(kt, n, n, "pair:kt");
-  memory->create(gammat, n, n, "pair:gammat");
-  memory->create(mu, n, n, "pair:mu");
-  memory->create(gfac, n, n, "pair:gfac");
+  memory->create(coeffs, n, n, "pair:coeffs");
   memory->create(cut, n, n, "pair:cut");
   extent_type = new double[n];
   for (int i = 0; i < n; i++) extent_type[i] = 0.0;
@@ -115,33 +149,10 @@ void PairSpherocylHooke::update_axes()
   for (int i = 0; i < nall; i++) quat_to_axis(quat[i], axis[i]);
 }
 
-/* ----------------------------------------------------------------------
-   damping coefficient of one contact: gfac sqrt(kn m), m reduced mass of the pair (paper)
-   or effective mass along the normal at the contact point (damping effective)
-------------------------------------------------------------------------- */
-
-double PairSpherocylHooke::contact_gamma(int i, int j, int itype, int jtype,
-                                         const ContactGeom &g, const double *axis_i,
-                                         const double *axis_j)
+ContactSettings PairSpherocylHooke::contact_settings(int update_history) const
 {
-  const double *rmass = atom->rmass, *radius = atom->radius, *length = avec->length;
-  return contact_damping(damping_mode == DAMP_EFFECTIVE, gfac[itype][jtype], kn[itype][jtype], g,
-                         rmass[i], radius[i], length[i], axis_i, rmass[j], radius[j], length[j],
-                         axis_j);
-}
-
-void PairSpherocylHooke::pair_params(int i, int j, int itype, int jtype, const ContactGeom &g,
-                                     const double *axis_i, const double *axis_j,
-                                     int update_history, ContactParams &p)
-{
-  p.kn = kn[itype][jtype];
-  p.gamman = contact_gamma(i, j, itype, jtype, g, axis_i, axis_j);
-  p.kt = kt[itype][jtype];
-  p.gammat = gammat[itype][jtype];
-  p.mu = mu[itype][jtype];
-  p.dt = dt;
-  p.limit_damping = limit_damping;
-  p.update_history = update_history;
+  const double s = std::sin(parallel_angle * DEG2RAD);
+  return {damping_mode == DAMP_EFFECTIVE ? 1 : 0, limit_damping, update_history, dt, s * s};
 }
 
 /* ---------------------------------------------------------------------- */
@@ -157,13 +168,15 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
   double **omega = atom->omega;
   double **torque = atom->torque;
   const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
   const double *length = avec->length;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double *special_lj = force->special_lj;
-  // run 0 / setup: forces from the stored spring, which is not advanced
+  // run 0 / setup: forces from the stored spring, which is not advanced; no onsets counted
   const int update_history = update->setupflag ? 0 : 1;
+  const ContactSettings settings = contact_settings(update_history);
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -172,45 +185,39 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
   int **firsttouch = use_history ? fix_history->firstflag : nullptr;
   double **firstshear = use_history ? fix_history->firstvalue : nullptr;
 
+  ContactStats stats = {0.0, 0.0, 0.0};
+  if (stats_peratom) {
+    if (atom->nmax > nmax_count) {
+      nmax_count = atom->nmax;
+      memory->grow(contact_count, nmax_count, "pair:contact_count");
+    }
+    const int nall = nlocal + atom->nghost;
+    for (int i = 0; i < nall; i++) contact_count[i] = 0.0;
+  }
+
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    const double hi = 0.5 * length[i];
+    const ContactRod ri = contact_rod(x, axis, v, omega, radius, length, rmass, i);
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     int *touch = use_history ? firsttouch[i] : nullptr;
     double *allshear = use_history ? firstshear[i] : nullptr;
 
     for (int jj = 0; jj < jnum; jj++) {
-      int j = jlist[jj];
-      const double factor_lj = special_lj[sbmask(j)];
-      j &= NEIGHMASK;
-      const int jtype = type[j];
+      const int j = jlist[jj] & NEIGHMASK;
+      const double factor_lj = special_lj[sbmask(jlist[jj])];
+      const ContactCoeffs &c = coeffs[itype][type[j]];
+      const AtomRod rj = {x, axis, v, omega, radius, length, rmass, j};
+      double *shear = (touch && c.kt > 0.0) ? &allshear[SIZE_HISTORY * jj] : nullptr;
+      const bool was_touching = touch && touch[jj];
 
-      ContactGeom g;
-      if (factor_lj == 0.0 ||
-          !contact_geometry(x[i], axis[i], hi, radius[i], x[j], axis[j], 0.5 * length[j],
-                            radius[j], g)) {
-        if (touch) {
-          touch[jj] = 0;
-          for (int k = 0; k < SIZE_HISTORY; k++) allshear[SIZE_HISTORY * jj + k] = 0.0;
-        }
-        continue;
-      }
+      ContactResult res;
+      const bool touching = spherocyl_contact(ri, rj, c, settings, factor_lj, shear, res);
+      if (touch) touch[jj] = touching ? 1 : 0;
+      if (!touching) continue;
 
-      double *shear = nullptr;
-      if (touch) {
-        touch[jj] = 1;
-        if (kt[itype][jtype] > 0.0) shear = &allshear[SIZE_HISTORY * jj];
-      }
-
-      ContactParams p;
-      pair_params(i, j, itype, jtype, g, axis[i], axis[j], update_history, p);
-      ContactForce cf;
-      hooke_force(g, v[i], omega[i], v[j], omega[j], p, shear, cf);
-
-      if (factor_lj != 1.0) scale_contact(cf, factor_lj);
-
+      const ContactForce &cf = res.cf;
       for (int k = 0; k < 3; k++) {
         f[i][k] += cf.f[k];
         torque[i][k] += cf.torque_i[k];
@@ -221,21 +228,70 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
           torque[j][k] += cf.torque_j[k];
         }
       }
+      if (stats_flag) {
+        const double w = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+        count_contact(stats, w, was_touching || !update_history, res.g.delta, ri.radius,
+                      radius[j]);
+        if (stats_peratom) {
+          contact_count[i] += 1.0;
+          contact_count[j] += 1.0;
+        }
+      }
       if (evflag)
         ev_tally_xyz(i, j, nlocal, newton_pair, cf.energy, 0.0, cf.f[0], cf.f[1], cf.f[2],
                      x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
     }
   }
+
+  if (stats_flag) {
+    stats_now = stats;
+    onsets_total += stats.onsets;
+    if (stats_peratom && newton_pair) comm->reverse_comm(this);
+  }
 }
 
 /* ----------------------------------------------------------------------
-   pair_style spherocyl/hooke [damping reduced|effective] [limit_damping]
+   contact statistics
+------------------------------------------------------------------------- */
+
+void PairSpherocylHooke::request_contact_stats(bool per_atom)
+{
+  stats_flag = 1;
+  if (per_atom) stats_peratom = 1;
+}
+
+ContactStats PairSpherocylHooke::contact_stats()
+{
+  return {stats_now.contacts, onsets_total, stats_now.overlap};
+}
+
+double *PairSpherocylHooke::contact_counts()
+{
+  return contact_count;
+}
+
+int PairSpherocylHooke::pack_reverse_comm(int n, int first, double *buf)
+{
+  for (int i = 0; i < n; i++) buf[i] = contact_count[first + i];
+  return n;
+}
+
+void PairSpherocylHooke::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  for (int i = 0; i < n; i++) contact_count[list[i]] += buf[i];
+}
+
+/* ----------------------------------------------------------------------
+   pair_style spherocyl/hooke [damping reduced|effective] [limit_damping] [parallel ANGLE]
+                              [timestep_check yes|no]
 ------------------------------------------------------------------------- */
 
 void PairSpherocylHooke::settings(int narg, char **arg)
 {
   damping_mode = DAMP_REDUCED;
   limit_damping = 0;
+  parallel_angle = PARALLEL_ANGLE_DEFAULT;
+  timestep_check = 1;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "damping") == 0) {
@@ -249,6 +305,18 @@ void PairSpherocylHooke::settings(int narg, char **arg)
     } else if (strcmp(arg[iarg], "limit_damping") == 0) {
       limit_damping = 1;
       iarg++;
+    } else if (strcmp(arg[iarg], "parallel") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style spherocyl/hooke parallel", error);
+      parallel_angle = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(parallel_angle >= 0.0 && parallel_angle < 90.0))
+        error->all(FLERR, "Pair_style spherocyl/hooke parallel angle {} must be in [0, 90) "
+                   "degrees", parallel_angle);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "timestep_check") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style spherocyl/hooke timestep_check", error);
+      timestep_check = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else {
       error->all(FLERR, "Unknown pair_style spherocyl/hooke keyword {}", arg[iarg]);
     }
@@ -259,10 +327,11 @@ void PairSpherocylHooke::settings(int narg, char **arg)
    keyword value pairs of pair_coeff (or of a parameter set): kn en kt gammat mu
 ------------------------------------------------------------------------- */
 
-void PairSpherocylHooke::parse_coeff_keywords(const std::vector<std::string> &words,
-                                              double c[5])
+ContactCoeffs PairSpherocylHooke::parse_coeff_keywords(const std::vector<std::string> &words)
 {
+  enum { KN = 0, EN, KT, GAMMAT, MU };
   static const char *names[5] = {"kn", "en", "kt", "gammat", "mu"};
+  double c[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   bool seen[5] = {false, false, false, false, false};
   for (std::size_t iw = 0; iw < words.size(); iw += 2) {
     int which = -1;
@@ -290,6 +359,7 @@ void PairSpherocylHooke::parse_coeff_keywords(const std::vector<std::string> &wo
     error->all(FLERR, "Pair_coeff spherocyl/hooke mu = {} must be >= 0", c[MU]);
   if (c[KT] == 0.0 && (c[GAMMAT] > 0.0 || c[MU] > 0.0))
     error->all(FLERR, "Pair_coeff spherocyl/hooke gammat and mu need a tangential spring kt > 0");
+  return contact_coeffs(c[KN], c[EN], c[KT], c[GAMMAT], c[MU]);
 }
 
 /* ----------------------------------------------------------------------
@@ -357,14 +427,12 @@ void PairSpherocylHooke::coeff(int narg, char **arg)
     iarg = 4;
   }
   for (int k = iarg; k < narg; k++) words.emplace_back(arg[k]);
-
-  double c[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
-  parse_coeff_keywords(words, c);
+  const ContactCoeffs c = parse_coeff_keywords(words);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      set_pair(i, j, c[KN], c[EN], c[KT], c[GAMMAT], c[MU]);
+      coeffs[i][j] = coeffs[j][i] = c;
       setflag[i][j] = 1;
       count++;
     }
@@ -372,15 +440,22 @@ void PairSpherocylHooke::coeff(int narg, char **arg)
   if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients (no type pair set)");
 }
 
-void PairSpherocylHooke::set_pair(int i, int j, double kn_, double en_, double kt_,
-                                  double gammat_, double mu_)
+/* ----------------------------------------------------------------------
+   fix neigh/history: friction needs the tangential spring, the contact statistics the
+   "touching at the previous step" of each pair
+------------------------------------------------------------------------- */
+
+bool PairSpherocylHooke::friction_anywhere() const
 {
-  kn[i][j] = kn[j][i] = kn_;
-  en[i][j] = en[j][i] = en_;
-  kt[i][j] = kt[j][i] = kt_;
-  gammat[i][j] = gammat[j][i] = gammat_;
-  mu[i][j] = mu[j][i] = mu_;
-  gfac[i][j] = gfac[j][i] = damping_prefactor(en_);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j] && coeffs[i][j].kt > 0.0) return true;
+  return false;
+}
+
+bool PairSpherocylHooke::history_needed() const
+{
+  return stats_flag || friction_anywhere();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -394,10 +469,7 @@ void PairSpherocylHooke::init_style()
                "use comm_modify vel yes");
   if (domain->dimension != 3) error->all(FLERR, "Pair style spherocyl/hooke requires a 3d simulation");
 
-  use_history = 0;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++)
-      if (setflag[i][j] && kt[i][j] > 0.0) use_history = 1;
+  use_history = history_needed() ? 1 : 0;
 
   // a plain cutoff list: size lists would use only the cap radius
   if (use_history) neighbor->add_request(this, NeighConst::REQ_HISTORY);
@@ -405,12 +477,12 @@ void PairSpherocylHooke::init_style()
 
   dt = update->dt;
 
-  // the friction history lives in one fix with a fixed ID
+  // the history lives in one fix with a fixed ID
   // pair_match() returns the only instance for any nsub, so two differ only if there are two
   Pair *first = force->pair_match("^spherocyl/hooke", 0, 1);
   if (use_history && first != force->pair_match("^spherocyl/hooke", 0, 2))
-    error->all(FLERR, "Pair style spherocyl/hooke with friction (kt > 0) can be used only once "
-               "in pair_style hybrid");
+    error->all(FLERR, "Pair style spherocyl/hooke with friction (kt > 0) or contact statistics "
+               "can be used only once in pair_style hybrid");
 
   if (use_history && !fix_history) {
     auto fix = modify->get_fix_by_id(HISTORY_ID);
@@ -435,6 +507,50 @@ void PairSpherocylHooke::init_style()
     local[type[i]] = MAX(local[type[i]], 0.5 * length[i] + radius[i]);
   MPI_Allreduce(local.data(), extent_type, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
   check_rods_fit_box();
+  check_timestep();
+}
+
+/* ----------------------------------------------------------------------
+   the shortest collision time of the type pairs present, from the smallest mass of each
+   type: a warning when dt > t_c / 10 (poorly resolved contacts), an error when dt > t_c / 2
+   (contacts then gain energy or pass through), unless timestep_check no
+------------------------------------------------------------------------- */
+
+void PairSpherocylHooke::check_timestep()
+{
+  const int ntypes = atom->ntypes;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> local(ntypes + 1, inf), mmin(ntypes + 1, inf);
+  for (int i = 0; i < atom->nlocal; i++)
+    local[atom->type[i]] = MIN(local[atom->type[i]], atom->rmass[i]);
+  MPI_Allreduce(local.data(), mmin.data(), ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
+
+  double tc_min = inf;
+  int ti = 0, tj = 0;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      if (!setflag[i][j] && !(setflag[i][i] && setflag[j][j])) continue;
+      if (!(mmin[i] < inf && mmin[j] < inf)) continue;
+      const ContactCoeffs c = setflag[i][j] ? coeffs[i][j] : mixed_coeffs(coeffs[i][i], coeffs[j][j]);
+      const double tc = collision_time(c.kn, reduced_mass(mmin[i], mmin[j]), c.en);
+      if (tc < tc_min) {
+        tc_min = tc;
+        ti = i;
+        tj = j;
+      }
+    }
+  if (!(tc_min < inf) || comm->me != 0) return;
+  const double ratio = update->dt / tc_min;
+  const std::string what = fmt::format("timestep {} is {:.3g} collision times t_c = {:.6g} of "
+                                       "types {} {} (from kn, en and their smallest masses)",
+                                       update->dt, ratio, tc_min, ti, tj);
+  if (ratio > DT_ERROR && timestep_check)
+    error->one(FLERR, "Pair style spherocyl/hooke: {}; above t_c/2 contacts gain energy or "
+               "pass through each other: use a timestep of t_c/50 or less (or "
+               "timestep_check no to run anyway)", what);
+  if (ratio > DT_WARN)
+    error->warning(FLERR, "Pair style spherocyl/hooke: {}; contacts are resolved poorly above "
+                   "t_c/10 (t_c/50 keeps restitution within 0.1 %)", what);
 }
 
 /* ----------------------------------------------------------------------
@@ -472,9 +588,7 @@ double PairSpherocylHooke::init_one(int i, int j)
   if (setflag[i][j] == 0) {
     if (!setflag[i][i] || !setflag[j][j])
       error->all(FLERR, "Pair spherocyl/hooke coefficients for types {} {} are not set", i, j);
-    set_pair(i, j, sqrt(kn[i][i] * kn[j][j]), sqrt(en[i][i] * en[j][j]),
-             sqrt(kt[i][i] * kt[j][j]), sqrt(gammat[i][i] * gammat[j][j]),
-             sqrt(mu[i][i] * mu[j][j]));
+    coeffs[i][j] = coeffs[j][i] = mixed_coeffs(coeffs[i][i], coeffs[j][j]);
   }
   cut[i][j] = cut[j][i] = extent_type[i] + extent_type[j];
   return cut[i][j];
@@ -498,19 +612,21 @@ double PairSpherocylHooke::single(int i, int j, int itype, int jtype, double rsq
   for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
   if (factor_lj == 0.0) return 0.0;
 
-  double **x = atom->x;
-  double ai[3], aj[3];
-  quat_to_axis(atom->quat[i], ai);
-  quat_to_axis(atom->quat[j], aj);
-  const double *length = avec->length;
-  ContactGeom g;
-  if (!contact_geometry(x[i], ai, 0.5 * length[i], atom->radius[i], x[j], aj, 0.5 * length[j],
-                        atom->radius[j], g))
-    return 0.0;
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const double *radius = atom->radius, *length = avec->length, *rmass = atom->rmass;
+  // the axes of the two rods, as update_axes() would give them
+  double axes[2][3], *paxis[2] = {axes[0], axes[1]};
+  quat_to_axis(atom->quat[i], axes[0]);
+  quat_to_axis(atom->quat[j], axes[1]);
+  double *pos[2] = {x[i], x[j]}, *vel[2] = {v[i], v[j]}, *om[2] = {omega[i], omega[j]};
+  const double rad[2] = {radius[i], radius[j]}, len[2] = {length[i], length[j]};
+  const double mass[2] = {rmass[i], rmass[j]};
+  const ContactRod ri = contact_rod(pos, paxis, vel, om, rad, len, mass, 0);
+  const AtomRod rj = {pos, paxis, vel, om, rad, len, mass, 1};
 
-  double *shear = nullptr;
   double shear_copy[SIZE_HISTORY] = {0.0, 0.0, 0.0};
-  if (use_history && kt[itype][jtype] > 0.0 && fix_history && fix_history->firstvalue) {
+  double *shear = nullptr;
+  if (use_history && coeffs[itype][jtype].kt > 0.0 && fix_history && fix_history->firstvalue) {
     const int jnum = list->numneigh[i];
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
@@ -525,23 +641,23 @@ double PairSpherocylHooke::single(int i, int j, int itype, int jtype, double rsq
     shear = shear_copy;
   }
 
-  ContactParams p;
-  pair_params(i, j, itype, jtype, g, ai, aj, 0, p);
-  ContactForce cf;
-  hooke_force(g, atom->v[i], atom->omega[i], atom->v[j], atom->omega[j], p, shear, cf);
+  ContactResult res;
+  if (!spherocyl_contact(ri, rj, coeffs[itype][jtype], contact_settings(0), factor_lj, shear,
+                         res))
+    return 0.0;
 
   // projection on the centre line, so that fforce * del is the central part of F
   const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-  if (rsq > 0.0) fforce = factor_lj * dot3(cf.f, del) / rsq;
+  if (rsq > 0.0) fforce = dot3(res.cf.f, del) / rsq;
   for (int k = 0; k < 3; k++) {
-    svector[k] = factor_lj * cf.f[k];
-    svector[6 + k] = g.c[k];
-    svector[9 + k] = g.n[k];
+    svector[k] = res.cf.f[k];
+    svector[6 + k] = res.g.c[k];
+    svector[9 + k] = res.g.n[k];
   }
-  svector[3] = factor_lj * cf.fnormal;
-  svector[4] = factor_lj * cf.ftang;
-  svector[5] = g.delta;
-  return factor_lj * cf.energy;
+  svector[3] = factor_lj * res.cf.fnormal;
+  svector[4] = factor_lj * res.cf.ftang;
+  svector[5] = res.g.delta;
+  return res.cf.energy;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -553,8 +669,9 @@ void PairSpherocylHooke::write_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j]) {
-        const double c[5] = {kn[i][j], en[i][j], kt[i][j], gammat[i][j], mu[i][j]};
-        fwrite(c, sizeof(double), 5, fp);
+        const ContactCoeffs &c = coeffs[i][j];
+        const double w[5] = {c.kn, c.en, c.kt, c.gammat, c.mu};
+        fwrite(w, sizeof(double), 5, fp);
       }
     }
   }
@@ -570,10 +687,10 @@ void PairSpherocylHooke::read_restart(FILE *fp)
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (setflag[i][j]) {
-        double c[5];
-        if (me == 0) utils::sfread(FLERR, c, sizeof(double), 5, fp, nullptr, error);
-        MPI_Bcast(c, 5, MPI_DOUBLE, 0, world);
-        set_pair(i, j, c[KN], c[EN], c[KT], c[GAMMAT], c[MU]);
+        double w[5];
+        if (me == 0) utils::sfread(FLERR, w, sizeof(double), 5, fp, nullptr, error);
+        MPI_Bcast(w, 5, MPI_DOUBLE, 0, world);
+        coeffs[i][j] = coeffs[j][i] = contact_coeffs(w[0], w[1], w[2], w[3], w[4]);
       }
     }
   }
@@ -583,6 +700,8 @@ void PairSpherocylHooke::write_restart_settings(FILE *fp)
 {
   fwrite(&damping_mode, sizeof(int), 1, fp);
   fwrite(&limit_damping, sizeof(int), 1, fp);
+  fwrite(&parallel_angle, sizeof(double), 1, fp);
+  fwrite(&timestep_check, sizeof(int), 1, fp);
 }
 
 void PairSpherocylHooke::read_restart_settings(FILE *fp)
@@ -590,31 +709,40 @@ void PairSpherocylHooke::read_restart_settings(FILE *fp)
   if (comm->me == 0) {
     utils::sfread(FLERR, &damping_mode, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &limit_damping, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &parallel_angle, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &timestep_check, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&damping_mode, 1, MPI_INT, 0, world);
   MPI_Bcast(&limit_damping, 1, MPI_INT, 0, world);
+  MPI_Bcast(&parallel_angle, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&timestep_check, 1, MPI_INT, 0, world);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void PairSpherocylHooke::write_data(FILE *fp)
 {
-  for (int i = 1; i <= atom->ntypes; i++)
-    fmt::print(fp, "{} kn {:.17g} en {:.17g} kt {:.17g} gammat {:.17g} mu {:.17g}\n", i,
-               kn[i][i], en[i][i], kt[i][i], gammat[i][i], mu[i][i]);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    const ContactCoeffs &c = coeffs[i][i];
+    fmt::print(fp, "{} kn {:.17g} en {:.17g} kt {:.17g} gammat {:.17g} mu {:.17g}\n", i, c.kn,
+               c.en, c.kt, c.gammat, c.mu);
+  }
 }
 
 void PairSpherocylHooke::write_data_all(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      const ContactCoeffs &c = coeffs[i][j];
       fmt::print(fp, "{} {} kn {:.17g} en {:.17g} kt {:.17g} gammat {:.17g} mu {:.17g}\n", i, j,
-                 kn[i][j], en[i][j], kt[i][j], gammat[i][j], mu[i][j]);
+                 c.kn, c.en, c.kt, c.gammat, c.mu);
+    }
 }
 
 /* ---------------------------------------------------------------------- */
 
 double PairSpherocylHooke::memory_usage()
 {
-  return Pair::memory_usage() + 3.0 * nmax_axis * sizeof(double);
+  return Pair::memory_usage() + 3.0 * nmax_axis * sizeof(double) +
+      (double) nmax_count * sizeof(double);
 }

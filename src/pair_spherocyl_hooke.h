@@ -12,7 +12,7 @@ PairStyle(spherocyl/hooke,PairSpherocylHooke);
 #define LMP_PAIR_SPHEROCYL_HOOKE_H
 
 #include "pair.h"
-#include "spherocyl_contact.h"
+#include "spherocyl_contact_model.h"
 
 #include <string>
 #include <vector>
@@ -21,7 +21,9 @@ namespace LAMMPS_NS {
 
 // Linear spring-dashpot contacts of spherocylinders (atom_style spherocyl): normal force along
 // the common normal of the closest points of the two axis segments, optional tangential
-// spring with history and Coulomb limit. The physics is in spherocyl_contact.h.
+// spring with history and Coulomb limit. The physics is the per-contact kernel of
+// spherocyl_contact_model.h; this class parses the model, loops over the neighbor list and
+// keeps the contact statistics of compute contacts/spherocyl.
 class PairSpherocylHooke : public Pair {
  public:
   PairSpherocylHooke(class LAMMPS *);
@@ -40,20 +42,39 @@ class PairSpherocylHooke : public Pair {
   void read_restart_settings(FILE *) override;
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
+
+  // contact statistics for compute contacts/spherocyl: counted in every force call once a
+  // compute asked for them (they need the contact history: a pair touching at the previous
+  // step is not a new collision)
+  void request_contact_stats(bool per_atom);
+  // this proc's totals: pairs in contact at the last force call, onsets since the pair
+  // style began counting, sum of delta / mean cap radius over the contacts
+  virtual SpherocylKernel::ContactStats contact_stats();
+  // contacts of each owned atom at the last force call (nullptr unless per_atom was asked)
+  virtual double *contact_counts();
 
   enum { DAMP_REDUCED = 0, DAMP_EFFECTIVE = 1 };
 
  protected:
-  void check_rods_fit_box();
-  // per type pair: kn, en, kt, gammat, mu; gfac = gamma_n / sqrt(kn m) from en
-  double **kn, **en, **kt, **gammat, **mu, **gfac, **cut;
+  SpherocylKernel::ContactCoeffs **coeffs;    // per type pair
+  double **cut;
   double *extent_type;    // max (length/2 + radius) of the atoms of each type
 
   int damping_mode;       // DAMP_REDUCED (paper) or DAMP_EFFECTIVE
   int limit_damping;      // 1: clip F_n >= 0
-  int use_history;        // any type pair with kt > 0
+  double parallel_angle;  // near-parallel blend angle (degrees; 0: off)
+  int timestep_check;     // 0: a time step above t_c/2 only warns
+  int use_history;        // friction or contact statistics need fix neigh/history
   double dt;
+
+  int stats_flag, stats_peratom;
+  SpherocylKernel::ContactStats stats_now;    // last force call (contacts, overlap)
+  double onsets_total;                        // since counting began
+  double *contact_count;                      // per atom, owned and ghost
+  int nmax_count;
 
   double **axis;          // space-frame rod axis of owned and ghost atoms
   int nmax_axis;
@@ -65,13 +86,13 @@ class PairSpherocylHooke : public Pair {
 
   void allocate();
   void update_axes();
-  void set_pair(int, int, double, double, double, double, double);
-  void parse_coeff_keywords(const std::vector<std::string> &, double[5]);
+  bool friction_anywhere() const;
+  bool history_needed() const;
+  void check_rods_fit_box();
+  void check_timestep();
+  SpherocylKernel::ContactSettings contact_settings(int update_history) const;
+  SpherocylKernel::ContactCoeffs parse_coeff_keywords(const std::vector<std::string> &);
   std::vector<std::string> read_parameter_set(const std::string &, const std::string &);
-  double contact_gamma(int, int, int, int, const SpherocylKernel::ContactGeom &, const double *,
-                       const double *);
-  void pair_params(int, int, int, int, const SpherocylKernel::ContactGeom &, const double *,
-                   const double *, int, SpherocylKernel::ContactParams &);
 };
 
 }    // namespace LAMMPS_NS

@@ -52,17 +52,54 @@ SPHEROCYL_INLINE void perpendicular_unit(const double a[3], double p[3])
   p[2] *= inv;
 }
 
+// Near-parallel rods: as the angle between two overlapping rods passes zero, their closest
+// points jump from one end of the overlap to the other (at zero angle every point of the
+// overlap is closest). For sin^2(angle) below blend_sin2 the contact point moves continuously
+// instead, from the closest points towards the middle of the overlap of the two projections,
+// with weight (1 - sin^2 / blend_sin2)^2: the middle at zero angle (where the parallel case of
+// segment_closest_params takes it too), the closest points at and beyond the blend angle, C1
+// in between. Overlap and normal stay those of the closest points. Returns the blended
+// parameters in s, t (unchanged outside the blend, or if the projections do not overlap).
+SPHEROCYL_INLINE void near_parallel_params(const double xi[3], const double ai[3], double hi,
+                                           const double xj[3], const double aj[3], double hj,
+                                           double blend_sin2, double &s, double &t)
+{
+  double c[3];
+  cross3(ai, aj, c);
+  const double sin2 = dot3(c, c);
+  if (!(sin2 < blend_sin2)) return;
+  const double w[3] = {xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]};
+  const double b = dot3(ai, aj), d = dot3(ai, w), e = dot3(aj, w);
+  const double ext = hj * fabs(b);    // half extent of segment j projected on axis i
+  const double lo = (-d - ext > -hi) ? -d - ext : -hi;
+  const double up = (-d + ext < hi) ? -d + ext : hi;
+  if (lo > up) return;    // end to end: no overlap to blend over
+  const double s_mid = 0.5 * (lo + up);
+  const double t_mid = clamp_abs(e + s_mid * b, hj);
+  const double u = 1.0 - sin2 / blend_sin2, lambda = u * u;
+  s = lambda * s_mid + (1.0 - lambda) * s;
+  t = lambda * t_mid + (1.0 - lambda) * t;
+}
+
 // Geometry of the contact of rods i and j (centres, unit axes, half cylinder lengths, cap
-// radii). Returns true and fills g if they overlap (d < r_i + r_j).
+// radii). Returns true and fills g if they overlap (d < r_i + r_j). blend_sin2 > 0 applies
+// the near-parallel rule to the contact point (near_parallel_params).
 SPHEROCYL_INLINE bool contact_geometry(const double xi[3], const double ai[3], double hi,
                                        double ri, const double xj[3], const double aj[3],
-                                       double hj, double rj, ContactGeom &g)
+                                       double hj, double rj, ContactGeom &g,
+                                       double blend_sin2 = 0.0)
 {
   const double dx[3] = {xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]};
   if (bounding_spheres_apart(dx, hi + ri, hj + rj)) return false;
 
-  double pi[3], pj[3], dp[3];
-  const double d2 = segment_closest_points(xi, ai, hi, xj, aj, hj, pi, pj, dp);
+  double s, t, pi[3], pj[3], dp[3];
+  const int parallel = segment_closest_params(xi, ai, hi, xj, aj, hj, s, t);
+  for (int k = 0; k < 3; k++) {
+    pi[k] = xi[k] + s * ai[k];
+    pj[k] = xj[k] + t * aj[k];
+    dp[k] = pi[k] - pj[k];
+  }
+  const double d2 = dot3(dp, dp);
   const double radsum = ri + rj;
   if (d2 >= radsum * radsum) return false;
 
@@ -85,6 +122,13 @@ SPHEROCYL_INLINE bool contact_geometry(const double xi[3], const double ai[3], d
   }
   g.dist = d;
   g.delta = radsum - d;
+  if (blend_sin2 > 0.0 && !parallel && hi > 0.0 && hj > 0.0) {
+    near_parallel_params(xi, ai, hi, xj, aj, hj, blend_sin2, s, t);
+    for (int k = 0; k < 3; k++) {
+      pi[k] = xi[k] + s * ai[k];
+      pj[k] = xj[k] + t * aj[k];
+    }
+  }
   // midway between the surface points p_i - r_i n and p_j + r_j n
   for (int k = 0; k < 3; k++) {
     g.c[k] = 0.5 * (pi[k] + pj[k]) + 0.5 * (rj - ri) * g.n[k];

@@ -1,0 +1,149 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPHEROCYL package for LAMMPS: soft spherocylinders.
+------------------------------------------------------------------------- */
+
+// The contact model of pair_style spherocyl/hooke (and fix wall/spherocyl) as the CPU and the
+// Kokkos styles share it: the coefficients of one type pair as pair_coeff gives them, the
+// settings of the style, and the per-contact kernel that the pair styles only loop over:
+// exact pre-filter, closest points (with the near-parallel rule), damping from e_n, the
+// spring-dashpot force with the tangential history, torques and the special-bond factor.
+
+#ifndef LMP_SPHEROCYL_CONTACT_MODEL_H
+#define LMP_SPHEROCYL_CONTACT_MODEL_H
+
+#include "spherocyl_contact.h"
+#include "spherocyl_inline.h"
+#include "spherocyl_math.h"
+
+#include <cmath>
+
+namespace SpherocylKernel {
+
+// one type pair, parsed once by pair_coeff (or mixed); plain data, copied to the device as is
+struct ContactCoeffs {
+  double kn;        // normal stiffness
+  double en;        // normal restitution
+  double kt;        // tangential stiffness (0: frictionless)
+  double gammat;    // tangential damping coefficient
+  double mu;        // Coulomb friction coefficient
+  double damp;      // gamma_n / sqrt(k_n m) for restitution en (damping_prefactor)
+};
+
+SPHEROCYL_INLINE ContactCoeffs contact_coeffs(double kn, double en, double kt, double gammat,
+                                              double mu)
+{
+  return {kn, en, kt, gammat, mu, damping_prefactor(en)};
+}
+
+// unset I,J from I,I and J,J: geometric means, as granular styles mix
+SPHEROCYL_INLINE ContactCoeffs mixed_coeffs(const ContactCoeffs &a, const ContactCoeffs &b)
+{
+  return contact_coeffs(sqrt(a.kn * b.kn), sqrt(a.en * b.en), sqrt(a.kt * b.kt),
+                        sqrt(a.gammat * b.gammat), sqrt(a.mu * b.mu));
+}
+
+// the settings of the style, the same for every pair
+struct ContactSettings {
+  int damping_effective;    // 1: gamma_n from the effective mass at the contact point
+  int limit_damping;        // 1: F_n >= 0
+  int update_history;       // 0 during setup (run 0): use, do not advance the spring
+  double dt;                // time step, for the tangential spring
+  double blend_sin2;        // sin^2 of the near-parallel angle (contact_geometry); 0: off
+};
+
+// the rod of the outer loop, loaded once
+struct ContactRod {
+  double x[3], axis[3], v[3], omega[3];
+  double half_length, radius, mass;
+};
+
+struct ContactResult {
+  ContactGeom g;
+  ContactForce cf;
+};
+
+// A lower bound of the distance of the two axis segments proves them farther apart than R
+// (no contact): the bounding spheres; the slabs normal to each axis, where the component of
+// p_i - p_j along a_i is at least |dx.a_i| - h_i - h_j |a_i.a_j|; and the common normal of
+// the two lines, |dx.(a_i x a_j)| / |a_i x a_j|. Each bound holds exactly; the relative margin
+// keeps rounding from rejecting a pair that the full test would take.
+static constexpr double PREFILTER_MARGIN = 1.0e-12;
+
+SPHEROCYL_INLINE bool segments_apart(const double dx[3], const double ai[3], double hi,
+                                     const double aj[3], double hj, double R)
+{
+  const double Rm = R * (1.0 + PREFILTER_MARGIN);
+  const double b = fabs(dot3(ai, aj));
+  if (fabs(dot3(dx, ai)) - hi - hj * b >= Rm) return true;
+  if (fabs(dot3(dx, aj)) - hj - hi * b >= Rm) return true;
+  double c[3];
+  cross3(ai, aj, c);
+  const double dc = dot3(dx, c);
+  return dc * dc > Rm * Rm * dot3(c, c);    // (parallel axes: 0 > 0, no rejection)
+}
+
+// One contact: i is the loop's rod, J gives rod j's data on demand (x(k), half_length(),
+// radius(), then axis(k), then v(k), omega(k), mass() only for pairs in contact), so that
+// the loops load no more than they need. shear (3 doubles, or nullptr without history) is
+// advanced in contact, and zeroed when the rods are apart. Returns true in contact; out then
+// holds the geometry and the force and torques, times the special-bond factor.
+template <class J>
+SPHEROCYL_INLINE bool spherocyl_contact(const ContactRod &ri, const J &rj,
+                                        const ContactCoeffs &c, const ContactSettings &s,
+                                        double factor, double *shear, ContactResult &out)
+{
+  const double xj[3] = {rj.x(0), rj.x(1), rj.x(2)};
+  const double dx[3] = {ri.x[0] - xj[0], ri.x[1] - xj[1], ri.x[2] - xj[2]};
+  const double hj = rj.half_length(), radj = rj.radius();
+  bool touching = factor != 0.0 &&
+      !bounding_spheres_apart(dx, ri.half_length + ri.radius, hj + radj);
+  double aj[3] = {0.0, 0.0, 0.0};
+  if (touching) {
+    for (int k = 0; k < 3; k++) aj[k] = rj.axis(k);
+    touching = (ri.half_length == 0.0 && hj == 0.0) ||
+        !segments_apart(dx, ri.axis, ri.half_length, aj, hj, ri.radius + radj);
+  }
+  if (touching)
+    touching = contact_geometry(ri.x, ri.axis, ri.half_length, ri.radius, xj, aj, hj, radj,
+                                out.g, s.blend_sin2);
+  if (!touching) {
+    if (shear) shear[0] = shear[1] = shear[2] = 0.0;
+    return false;
+  }
+
+  const double vj[3] = {rj.v(0), rj.v(1), rj.v(2)};
+  const double wj[3] = {rj.omega(0), rj.omega(1), rj.omega(2)};
+  const double mj = rj.mass();
+  ContactParams p;
+  p.kn = c.kn;
+  p.gamman = contact_damping(s.damping_effective, c.damp, c.kn, out.g, ri.mass, ri.radius,
+                             2.0 * ri.half_length, ri.axis, mj, radj, 2.0 * hj, aj);
+  p.kt = c.kt;
+  p.gammat = c.gammat;
+  p.mu = c.mu;
+  p.dt = s.dt;
+  p.limit_damping = s.limit_damping;
+  p.update_history = s.update_history;
+  hooke_force(out.g, ri.v, ri.omega, vj, wj, p, c.kt > 0.0 ? shear : nullptr, out.cf);
+  if (factor != 1.0) scale_contact(out.cf, factor);
+  return true;
+}
+
+// What the contact statistics (compute contacts/spherocyl) count of one contact seen by a
+// loop: weight w (1, or 1/2 for a pair that two loops see: full lists, newton off across
+// procs), an onset if the pair did not touch at the previous step, delta / mean cap radius.
+struct ContactStats {
+  double contacts, onsets, overlap;
+};
+
+SPHEROCYL_INLINE void count_contact(ContactStats &st, double w, bool was_touching,
+                                    double delta, double ri, double rj)
+{
+  st.contacts += w;
+  if (!was_touching) st.onsets += w;
+  st.overlap += w * delta / (0.5 * (ri + rj));
+}
+
+}    // namespace SpherocylKernel
+
+#endif
