@@ -32,8 +32,9 @@ using MathConst::DEG2RAD;
 static const char HISTORY_ID[] = "NEIGH_HISTORY_SPHEROCYL";
 static const char DUMMY_ID[] = "NEIGH_HISTORY_SPHEROCYL_DUMMY";
 static constexpr int SIZE_HISTORY = 3;
-// default near-parallel blend angle of the contact point (degrees)
-static constexpr double PARALLEL_ANGLE_DEFAULT = 5.0;
+// default near-parallel blend angle of the contact point (degrees): off, the blend is not
+// conservative (doc/pair_spherocyl_hooke.rst)
+static constexpr double PARALLEL_ANGLE_DEFAULT = 0.0;
 // time step limits in shortest collision times: a warning above the first, an error above
 // the second (timestep_check no: a warning)
 static constexpr double DT_WARN = 0.1, DT_ERROR = 0.5;
@@ -481,8 +482,8 @@ void PairSpherocylHooke::init_style()
   // pair_match() returns the only instance for any nsub, so two differ only if there are two
   Pair *first = force->pair_match("^spherocyl/hooke", 0, 1);
   if (use_history && first != force->pair_match("^spherocyl/hooke", 0, 2))
-    error->all(FLERR, "Pair style spherocyl/hooke with friction (kt > 0) or contact statistics "
-               "can be used only once in pair_style hybrid");
+    error->all(FLERR, "Pair style spherocyl/hooke with {} can be used only once in pair_style "
+               "hybrid", friction_anywhere() ? "friction (kt > 0)" : "contact statistics");
 
   if (use_history && !fix_history) {
     auto fix = modify->get_fix_by_id(HISTORY_ID);

@@ -1,5 +1,6 @@
 """Running HCS cases with LAMMPS: one case, or the study grid (resumable: a case whose
 result.json exists is not run again)."""
+import glob
 import os
 import subprocess
 import sys
@@ -66,6 +67,9 @@ def run_case(case, lmp, root, np_=1, mpirun="/usr/bin/mpirun", force=False, quie
         conf.write_sphere(data)
     log = os.path.join(d, "log.lammps")
     prefix = os.path.join(d, "hcs")
+    # snapshots of an earlier run of this case would mix into the analysis
+    for old in glob.glob(prefix + ".*"):
+        os.remove(old)
     cmd = [lmp, "-in", INPUTS[case.kind], "-log", log, "-screen", "none"]
     if np_ > 1:
         cmd = [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(np_)] + cmd
