@@ -10,15 +10,14 @@
 #include "domain.h"
 #include "error.h"
 #include "group.h"
-#include "math_const.h"
 #include "random_park.h"
+#include "spherocyl_orient.h"
 
 #include <cmath>
 #include <cstring>
 #include <memory>
 
 using namespace LAMMPS_NS;
-using MathConst::MY_2PI;
 
 /* ---------------------------------------------------------------------- */
 
@@ -80,13 +79,7 @@ void SpherocylSet::command(int narg, char **arg)
       if (!(na > 0.0) || !std::isfinite(na))
         error->all(FLERR, "spherocyl/set axis must be non-zero with a finite norm (norm = {})", na);
       for (double &ak : a) ak /= na;
-      // q = (1 + z.a, z x a) normalised; z x a = (-a_y, a_x, 0)
-      double q[4] = {1.0 + a[2], -a[1], a[0], 0.0};
-      double nq = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
-      if (nq < 1.0e-12) {    // a = -z: half turn about x
-        q[0] = 0.0; q[1] = 1.0; q[2] = 0.0; nq = 1.0;
-      }
-      for (int k = 0; k < 4; k++) qgiven[k] = q[k] / nq;
+      SpherocylKernel::axis_to_quat(a, qgiven);
       orient = AXIS;
       iarg += 4;
     } else if (strcmp(arg[iarg], "quat/random") == 0) {
@@ -120,14 +113,10 @@ void SpherocylSet::command(int narg, char **arg)
     } else if (orient == RANDOM) {
       // uniform on the unit 3-sphere, seeded by position so the result is independent of ranks
       random->reset(seed, x[i]);
-      const double s = random->uniform();
-      const double t1 = std::sqrt(1.0 - s), t2 = std::sqrt(s);
-      const double theta1 = MY_2PI * random->uniform();
-      const double theta2 = MY_2PI * random->uniform();
-      quat[i][0] = std::cos(theta2) * t2;
-      quat[i][1] = std::sin(theta1) * t1;
-      quat[i][2] = std::cos(theta1) * t1;
-      quat[i][3] = std::sin(theta2) * t2;
+      const double u1 = random->uniform();
+      const double u2 = random->uniform();
+      const double u3 = random->uniform();
+      SpherocylKernel::uniform_quat(u1, u2, u3, quat[i]);
     }
     nlocal_set++;
   }
