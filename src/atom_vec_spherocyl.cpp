@@ -6,6 +6,7 @@
 
 #include "atom.h"
 #include "error.h"
+#include "spherocyl_guards.h"
 #include "spherocyl_inertia.h"
 
 #include <cmath>
@@ -69,6 +70,16 @@ void AtomVecSpherocyl::process_args(int narg, char ** /*arg*/)
   if (atom->avec != this)
     error->all(FLERR, "Atom style spherocyl cannot be a sub-style of atom style hybrid");
   setup_fields();
+}
+
+/* ----------------------------------------------------------------------
+   every run: stop on stock styles that would treat rods as spheres (spherocyl_guards.h)
+------------------------------------------------------------------------- */
+
+void AtomVecSpherocyl::init()
+{
+  AtomVec::init();
+  SpherocylGuards::check(lmp, this);
 }
 
 /* ---------------------------------------------------------------------- */

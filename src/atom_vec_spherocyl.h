@@ -23,6 +23,7 @@ class AtomVecSpherocyl : virtual public AtomVec {
   AtomVecSpherocyl(class LAMMPS *);
 
   void process_args(int, char **) override;
+  void init() override;
   void grow_pointers() override;
   void create_atom_post(int) override;
   void data_atom_post(int) override;
