@@ -35,6 +35,8 @@ static constexpr int SIZE_HISTORY = 3;
 // default near-parallel blend angle of the contact point (degrees): off, the blend is not
 // conservative (doc/pair_spherocyl_hooke.rst)
 static constexpr double PARALLEL_ANGLE_DEFAULT = 0.0;
+// neigh_trim auto trims a neighbor list with more pairs per atom than this
+static constexpr double TRIM_AUTO_PAIRS = 4.0;
 // time step limits in shortest collision times: a warning above the first, an error above
 // the second (timestep_check no: a warning)
 static constexpr double DT_WARN = 0.1, DT_ERROR = 0.5;
@@ -79,7 +81,8 @@ PairSpherocylHooke::PairSpherocylHooke(LAMMPS *lmp) :
     Pair(lmp), coeffs(nullptr), cut(nullptr), extent_type(nullptr), damping_mode(DAMP_REDUCED),
     limit_damping(0), parallel_angle(PARALLEL_ANGLE_DEFAULT), timestep_check(1), use_history(0),
     dt(0.0), stats_flag(0), stats_peratom(0), stats_now{0.0, 0.0, 0.0}, onsets_total(0.0),
-    contact_count(nullptr), nmax_count(0), axis(nullptr), nmax_axis(0), fix_dummy(nullptr),
+    contact_count(nullptr), nmax_count(0), axis(nullptr), nmax_axis(0), trim_mode(TRIM_AUTO),
+    trim_skin(-1.0), trimmed(false), trim_builds(0), fix_dummy(nullptr),
     fix_history(nullptr), avec(nullptr), neighprev(0)
 {
   single_enable = 1;
@@ -179,9 +182,7 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
   const int update_history = update->setupflag ? 0 : 1;
   const ContactSettings settings = contact_settings(update_history);
 
-  const int inum = list->inum;
   const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
   int **firsttouch = use_history ? fix_history->firstflag : nullptr;
   double **firstshear = use_history ? fix_history->firstvalue : nullptr;
@@ -196,59 +197,221 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
     for (int i = 0; i < nall; i++) contact_count[i] = 0.0;
   }
 
-  for (int ii = 0; ii < inum; ii++) {
+  // the loop body: pair (i, jlist[jj]) of the neighbor list; ri is rod i
+  const bool rebuilt = neighbor->ago == 0;
+  trim_needed(rebuilt);
+  int ilast = -1;
+  ContactRod ri;
+  for_each_pair([&](int ii, int jj) {
     const int i = ilist[ii];
-    const int itype = type[i];
-    const ContactRod ri = contact_rod(x, axis, v, omega, radius, length, rmass, i);
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    int *touch = use_history ? firsttouch[i] : nullptr;
-    double *allshear = use_history ? firstshear[i] : nullptr;
-
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double factor_lj = special_lj[sbmask(jlist[jj])];
-      const ContactCoeffs &c = coeffs[itype][type[j]];
-      const AtomRod rj = {x, axis, v, omega, radius, length, rmass, j};
-      double *shear = (touch && c.kt > 0.0) ? &allshear[SIZE_HISTORY * jj] : nullptr;
-      const bool was_touching = touch && touch[jj];
-
-      ContactResult res;
-      const bool touching = spherocyl_contact(ri, rj, c, settings, factor_lj, shear, res);
-      if (touch) touch[jj] = touching ? 1 : 0;
-      if (!touching) continue;
-
-      const ContactForce &cf = res.cf;
-      for (int k = 0; k < 3; k++) {
-        f[i][k] += cf.f[k];
-        torque[i][k] += cf.torque_i[k];
-      }
-      if (newton_pair || j < nlocal) {
-        for (int k = 0; k < 3; k++) {
-          f[j][k] -= cf.f[k];
-          torque[j][k] += cf.torque_j[k];
-        }
-      }
-      if (stats_flag) {
-        const double w = (newton_pair || j < nlocal) ? 1.0 : 0.5;
-        count_contact(stats, w, was_touching || !update_history, res.g.delta, ri.radius,
-                      radius[j]);
-        if (stats_peratom) {
-          contact_count[i] += 1.0;
-          contact_count[j] += 1.0;
-        }
-      }
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, cf.energy, 0.0, cf.f[0], cf.f[1], cf.f[2],
-                     x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+    if (i != ilast) {
+      ri = contact_rod(x, axis, v, omega, radius, length, rmass, i);
+      ilast = i;
     }
-  }
+    const int jfull = firstneigh[i][jj];
+    const int j = jfull & NEIGHMASK;
+    const double factor_lj = special_lj[sbmask(jfull)];
+    const ContactCoeffs &c = coeffs[type[i]][type[j]];
+    const AtomRod rj = {x, axis, v, omega, radius, length, rmass, j};
+    int *touch = use_history ? &firsttouch[i][jj] : nullptr;
+    double *shear = (touch && c.kt > 0.0) ? &firstshear[i][SIZE_HISTORY * jj] : nullptr;
+    const bool was_touching = touch && *touch;
+
+    ContactResult res;
+    const bool touching = spherocyl_contact(ri, rj, c, settings, factor_lj, shear, res);
+    if (touch) *touch = touching ? 1 : 0;
+    if (!touching) return;
+
+    const ContactForce &cf = res.cf;
+    for (int k = 0; k < 3; k++) {
+      f[i][k] += cf.f[k];
+      torque[i][k] += cf.torque_i[k];
+    }
+    if (newton_pair || j < nlocal) {
+      for (int k = 0; k < 3; k++) {
+        f[j][k] -= cf.f[k];
+        torque[j][k] += cf.torque_j[k];
+      }
+    }
+    if (stats_flag) {
+      const double w = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+      count_contact(stats, w, was_touching || !update_history, res.g.delta, ri.radius,
+                    radius[j]);
+      if (stats_peratom) {
+        contact_count[i] += 1.0;
+        contact_count[j] += 1.0;
+      }
+    }
+    if (evflag)
+      ev_tally_xyz(i, j, nlocal, newton_pair, cf.energy, 0.0, cf.f[0], cf.f[1], cf.f[2],
+                   x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+  });
 
   if (stats_flag) {
     stats_now = stats;
     onsets_total += stats.onsets;
     if (stats_peratom && newton_pair) comm->reverse_comm(this);
   }
+}
+
+/* ----------------------------------------------------------------------
+   the trimmed list. With long rods the neighbor list (cut at the largest rod extents) holds
+   many pairs whose segments are far apart: at packing 0.1 about 3 pairs per rod at xi = 3,
+   111 at xi = 20. The trimmed list keeps those closer than r_i + r_j + trim_skin. Each rod
+   has a reference position and orientation; while every rod stays within trim_skin / 2 of
+   its reference (centre plus rotated ends: segment_displacement_bound), a pair left out
+   cannot touch: it was farther than r_i + r_j + trim_skin when it was last checked, and each
+   rod has moved less than trim_skin / 2 since its own reference, which is not older. So only
+   the pairs of rods that moved farther are checked again, and those rods get a new
+   reference. The neighbor list's rebuild checks all pairs. Checked on each proc for its own
+   pairs, owned and ghost rods. Forces are those of the full list bit for bit: the pairs left
+   out are apart, the pairs kept keep their order.
+------------------------------------------------------------------------- */
+
+template <class Fn> void PairSpherocylHooke::for_each_pair(Fn fn)
+{
+  const int inum = list->inum;
+  if (trimmed) {
+    for (int ii = 0; ii < inum; ii++)
+      for (int k = near_start[ii]; k < near_start[ii + 1]; k++) fn(ii, near_jj[k]);
+  } else {
+    const int *ilist = list->ilist, *numneigh = list->numneigh;
+    for (int ii = 0; ii < inum; ii++)
+      for (int jj = 0; jj < numneigh[ilist[ii]]; jj++) fn(ii, jj);
+  }
+}
+
+double PairSpherocylHooke::trim_margin() const
+{
+  return trim_skin >= 0.0 ? trim_skin : neighbor->skin;
+}
+
+// true if the trimmed list must be made again, in full (a new neighbor list) or for the
+// rods that left their reference (marked in moved)
+bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
+{
+  if (list_rebuilt) {
+    // neigh_trim auto: trim a list with many pairs per rod (that is, long rods)
+    bool on = trim_mode == TRIM_YES;
+    if (trim_mode == TRIM_AUTO && list->inum > 0) {
+      bigint npairs = 0;
+      for (int ii = 0; ii < list->inum; ii++) npairs += list->numneigh[list->ilist[ii]];
+      on = npairs > TRIM_AUTO_PAIRS * list->inum;
+    }
+    trimmed = on;
+    if (on) trim(true);
+    return on;
+  }
+  if (!trimmed) return false;
+  const double half = 0.5 * trim_margin();
+  double **x = atom->x, **quat = atom->quat;
+  const double *length = avec->length;
+  const int nall = atom->nlocal + atom->nghost;
+  bool any = false;
+  for (int i = 0; i < nall; i++) {
+    moved[i] = segment_displacement_bound(x[i], &trim_x[3 * i], quat[i], &trim_q[4 * i],
+                                          0.5 * length[i]) > half;
+    any = any || moved[i];
+  }
+  if (any) trim(false);
+  return any;
+}
+
+// pair p of the neighbor list near (kept) or not; returns true if that changed
+bool PairSpherocylHooke::check_pair(int p, double skin)
+{
+  double **x = atom->x;
+  const double *radius = atom->radius, *length = avec->length;
+  const int ii = pair_ii[p], i = list->ilist[ii], jj = p - pair_start[ii];
+  const int j = list->firstneigh[i][jj] & NEIGHMASK;
+  const double hi = 0.5 * length[i], hj = 0.5 * length[j];
+  const double R = radius[i] + radius[j] + skin;
+  const double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+  bool near = !bounding_spheres_apart(dx, hi + radius[i] + skin, hj + radius[j]);
+  if (near && (hi > 0.0 || hj > 0.0)) {
+    double pi[3], pj[3], dp[3];
+    near = !segments_apart(dx, axis[i], hi, axis[j], hj, R) &&
+        segment_closest_points(x[i], axis[i], hi, x[j], axis[j], hj, pi, pj, dp) < R * R;
+  }
+  if (near == (keep[p] != 0)) return false;
+  if (!near && use_history) {
+    // apart by more than the skin: no contact, no spring
+    fix_history->firstflag[i][jj] = 0;
+    for (int k = 0; k < SIZE_HISTORY; k++) fix_history->firstvalue[i][SIZE_HISTORY * jj + k] = 0.0;
+  }
+  keep[p] = near ? 1 : 0;
+  return true;
+}
+
+void PairSpherocylHooke::collect_near()
+{
+  const int inum = list->inum;
+  near_start.assign(inum + 1, 0);
+  near_jj.clear();
+  for (int ii = 0; ii < inum; ii++) {
+    for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
+      if (keep[p]) near_jj.push_back(p - pair_start[ii]);
+    near_start[ii + 1] = near_jj.size();
+  }
+}
+
+// all: a new neighbor list (index every pair, check all); else the pairs of moved rods
+void PairSpherocylHooke::trim(bool all)
+{
+  const double skin = trim_margin();
+  double **x = atom->x, **quat = atom->quat;
+  const int nall = atom->nlocal + atom->nghost;
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  bool changed = all;
+  if (all) {
+    trim_x.resize(3 * nall);
+    trim_q.resize(4 * nall);
+    moved.assign(nall, 1);
+    row_of.assign(nall, -1);
+    pair_start.assign(inum + 1, 0);
+    for (int ii = 0; ii < inum; ii++) {
+      pair_start[ii + 1] = pair_start[ii] + numneigh[ilist[ii]];
+      row_of[ilist[ii]] = ii;
+    }
+    const int npairs = pair_start[inum];
+    keep.assign(npairs, 0);
+    pair_ii.resize(npairs);
+    rev_start.assign(nall + 1, 0);
+    for (int ii = 0; ii < inum; ii++)
+      for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++) {
+        pair_ii[p] = ii;
+        rev_start[(firstneigh[ilist[ii]][p - pair_start[ii]] & NEIGHMASK) + 1]++;
+      }
+    for (int a = 0; a < nall; a++) rev_start[a + 1] += rev_start[a];
+    rev_pairs.resize(npairs);
+    std::vector<int> fill(rev_start.begin(), rev_start.end() - 1);
+    for (int p = 0; p < npairs; p++) {
+      const int ii = pair_ii[p];
+      rev_pairs[fill[firstneigh[ilist[ii]][p - pair_start[ii]] & NEIGHMASK]++] = p;
+    }
+    for (int p = 0; p < npairs; p++) check_pair(p, skin);
+  } else {
+    for (int a = 0; a < nall; a++) {
+      if (!moved[a]) continue;
+      if (row_of[a] >= 0)
+        for (int p = pair_start[row_of[a]]; p < pair_start[row_of[a] + 1]; p++)
+          changed = check_pair(p, skin) || changed;
+      for (int k = rev_start[a]; k < rev_start[a + 1]; k++)
+        changed = check_pair(rev_pairs[k], skin) || changed;
+    }
+  }
+  if (changed) collect_near();
+
+  for (int a = 0; a < nall; a++) {
+    if (!moved[a]) continue;
+    for (int k = 0; k < 3; k++) trim_x[3 * a + k] = x[a][k];
+    for (int k = 0; k < 4; k++) trim_q[4 * a + k] = quat[a][k];
+    moved[a] = 0;
+  }
+  trim_builds++;
 }
 
 /* ----------------------------------------------------------------------
@@ -293,6 +456,8 @@ void PairSpherocylHooke::settings(int narg, char **arg)
   limit_damping = 0;
   parallel_angle = PARALLEL_ANGLE_DEFAULT;
   timestep_check = 1;
+  trim_mode = TRIM_AUTO;
+  trim_skin = -1.0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "damping") == 0) {
@@ -312,6 +477,17 @@ void PairSpherocylHooke::settings(int narg, char **arg)
       if (!(parallel_angle >= 0.0 && parallel_angle < 90.0))
         error->all(FLERR, "Pair_style spherocyl/hooke parallel angle {} must be in [0, 90) "
                    "degrees", parallel_angle);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "neigh_trim") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style spherocyl/hooke neigh_trim", error);
+      if (strcmp(arg[iarg + 1], "auto") == 0) trim_mode = TRIM_AUTO;
+      else trim_mode = utils::logical(FLERR, arg[iarg + 1], false, lmp) ? TRIM_YES : TRIM_NO;
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "trim_skin") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style spherocyl/hooke trim_skin", error);
+      trim_skin = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(trim_skin >= 0.0))
+        error->all(FLERR, "Pair_style spherocyl/hooke trim_skin {} must be >= 0", trim_skin);
       iarg += 2;
     } else if (strcmp(arg[iarg], "timestep_check") == 0) {
       if (iarg + 2 > narg)
@@ -703,6 +879,8 @@ void PairSpherocylHooke::write_restart_settings(FILE *fp)
   fwrite(&limit_damping, sizeof(int), 1, fp);
   fwrite(&parallel_angle, sizeof(double), 1, fp);
   fwrite(&timestep_check, sizeof(int), 1, fp);
+  fwrite(&trim_mode, sizeof(int), 1, fp);
+  fwrite(&trim_skin, sizeof(double), 1, fp);
 }
 
 void PairSpherocylHooke::read_restart_settings(FILE *fp)
@@ -712,11 +890,15 @@ void PairSpherocylHooke::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &limit_damping, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &parallel_angle, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &timestep_check, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &trim_mode, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &trim_skin, sizeof(double), 1, fp, nullptr, error);
   }
   MPI_Bcast(&damping_mode, 1, MPI_INT, 0, world);
   MPI_Bcast(&limit_damping, 1, MPI_INT, 0, world);
   MPI_Bcast(&parallel_angle, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&timestep_check, 1, MPI_INT, 0, world);
+  MPI_Bcast(&trim_mode, 1, MPI_INT, 0, world);
+  MPI_Bcast(&trim_skin, 1, MPI_DOUBLE, 0, world);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -79,6 +79,23 @@ class PairSpherocylHooke : public Pair {
   double **axis;          // space-frame rod axis of owned and ghost atoms
   int nmax_axis;
 
+  // the trimmed list (CPU): the pairs of the neighbor list whose axis segments were closer
+  // than r_i + r_j + trim_skin when it was made, rebuilt with the neighbor list and when a
+  // rod may have moved (centre and rotated ends) by more than trim_skin / 2 since
+  enum { TRIM_NO = 0, TRIM_YES = 1, TRIM_AUTO = 2 };
+  int trim_mode;
+  double trim_skin;        // < 0: the neighbor skin
+  bool trimmed;            // this step loops over the trimmed list
+  std::vector<int> near_start, near_jj;    // per ilist index: near_jj[near_start[ii] ...]
+  std::vector<int> pair_start;             // per ilist index: first entry in keep
+  std::vector<char> keep;                  // per pair of the neighbor list: near or not
+  std::vector<int> pair_ii;                // per pair: its ilist index
+  std::vector<int> row_of;                 // per rod: its ilist index (-1: ghost)
+  std::vector<int> rev_start, rev_pairs;   // per rod: the pairs where it is j
+  std::vector<char> moved;                 // per owned and ghost rod: beyond its reference
+  std::vector<double> trim_x, trim_q;      // each rod's reference position and quaternion
+  bigint trim_builds;      // trims made
+
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
   class AtomVecSpherocyl *avec;
@@ -86,6 +103,12 @@ class PairSpherocylHooke : public Pair {
 
   void allocate();
   void update_axes();
+  bool trim_needed(bool list_rebuilt);
+  void trim(bool all);
+  bool check_pair(int p, double skin);
+  void collect_near();
+  double trim_margin() const;
+  template <class Fn> void for_each_pair(Fn fn);
   bool friction_anywhere() const;
   bool history_needed() const;
   void check_rods_fit_box();

@@ -129,6 +129,19 @@ SPHEROCYL_INLINE bool spherocyl_contact(const ContactRod &ri, const J &rj,
   return true;
 }
 
+// How far any point of a rod's axis segment can have moved since a reference state (x0, q0):
+// the centre's displacement plus the largest displacement of an end by the rotation in
+// between, 2 h sin(theta/2) with cos(theta/2) = |q . q0|.
+SPHEROCYL_INLINE double segment_displacement_bound(const double x[3], const double x0[3],
+                                                   const double q[4], const double q0[4],
+                                                   double h)
+{
+  const double d[3] = {x[0] - x0[0], x[1] - x0[1], x[2] - x0[2]};
+  const double c = q[0] * q0[0] + q[1] * q0[1] + q[2] * q0[2] + q[3] * q0[3];
+  const double s2 = 1.0 - c * c;
+  return sqrt(dot3(d, d)) + 2.0 * h * sqrt(s2 > 0.0 ? s2 : 0.0);
+}
+
 // What the contact statistics (compute contacts/spherocyl) count of one contact seen by a
 // loop: weight w (1, or 1/2 for a pair that two loops see: full lists, newton off across
 // procs), an onset if the pair did not touch at the previous step, delta / mean cap radius.
