@@ -1,0 +1,118 @@
+// ctest-label: physics
+// The contact model's loop machinery: the trimmed neighbor list gives the full list's
+// trajectories bit for bit, compute contacts/spherocyl counts each collision once, and the
+// time step check warns and stops at the documented multiples of the collision time.
+#include "lammps_fixture.h"
+#include "test_pair_helpers.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using namespace SpherocylTest;
+
+namespace {
+
+// a dense gas of long rods (xi = 10) with friction: many listed pairs, few near
+void long_rod_gas(Lammps &l, const std::string &trim)
+{
+  l.cmds({"units si", "atom_style spherocyl", "atom_modify map array", "comm_modify vel yes",
+          "region b block 0 0.5 0 0.5 0 0.5", "create_box 1 b",
+          "spherocyl/create 300 type 1 region NULL seed 77 diameter 0.01 length 0.09 density 2600",
+          "pair_style spherocyl/hooke neigh_trim " + trim,
+          "pair_coeff * * kn 2e5 en 0.8 kt 6e4 gammat 1 mu 0.4",
+          "velocity all create 3e21 5 dist gaussian mom yes", "set group all omega 30 -20 40",
+          "neighbor 0.01 bin", "neigh_modify every 1 delay 0 check yes",
+          "fix 1 all nve/fincham", "timestep 2e-6", "compute cc all contacts/spherocyl",
+          "thermo_style custom step c_cc[1] c_cc[2]", "run 3000"});
+}
+
+}    // namespace
+
+TEST(PairModel, TrimmedListGivesTheFullListTrajectories)
+{
+  Lammps a, b;
+  long_rod_gas(a, "no");
+  long_rod_gas(b, "yes");
+  const auto sa = snapshot(a), sb = snapshot(b);
+  ASSERT_EQ(sa.size(), 300u);
+  double moved = 0.0;
+  for (const auto &[tag, s] : sa) {
+    const auto &t = sb.at(tag);
+    for (int k = 0; k < 3; k++) {
+      EXPECT_EQ(s.x[k], t.x[k]) << tag;
+      EXPECT_EQ(s.v[k], t.v[k]) << tag;
+      EXPECT_EQ(s.omega[k], t.omega[k]) << tag;
+    }
+    for (int k = 0; k < 4; k++) EXPECT_EQ(s.quat[k], t.quat[k]) << tag;
+  }
+  for (const auto &[tag, s] : sa) moved = std::fmax(moved, std::fabs(s.v[0]));
+  EXPECT_GT(moved, 0.0);
+  // the gas collided (the trimmed list was tested on contacts)
+  EXPECT_GT(a.thermo("c_cc[2]"), 20.0);
+  EXPECT_EQ(a.thermo("c_cc[2]"), b.thermo("c_cc[2]"));
+}
+
+// two rods pass through one slow collision (50 steps in contact): one onset, one pair in
+// contact while they touch, none after
+TEST(PairModel, ContactsComputeCountsOneCollisionOnce)
+{
+  Lammps l;
+  setup_rods(l,
+             {{1, 0.02, 0.04, 2600, {-0.0105, 0, 0}, {0, 0, 1}, {0.5, 0, 0}, {0, 0, 0}},
+              {1, 0.02, 0.04, 2600, {0.0105, 0, 0}, {0, 1, 0}, {-0.5, 0, 0}, {0, 0, 0}}},
+             "spherocyl/hooke", {"* * kn 2.8e6 en 0.9"});
+  l.cmds({"fix 1 all nve/fincham", "timestep 4e-6", "compute cc all contacts/spherocyl",
+          "thermo_style custom step c_cc[1] c_cc[2] c_cc[3] c_cc[5]"});
+  double max_contacts = 0.0;
+  for (int n = 0; n < 60; n++) {
+    l.cmd("run 20 post no");
+    max_contacts = std::fmax(max_contacts, l.thermo("c_cc[1]"));
+    if (l.thermo("c_cc[1]") > 0.0) EXPECT_GT(l.thermo("c_cc[3]"), 0.0);
+  }
+  EXPECT_EQ(max_contacts, 1.0);
+  EXPECT_EQ(l.thermo("c_cc[1]"), 0.0);    // they separated
+  EXPECT_EQ(l.thermo("c_cc[2]"), 1.0);
+  EXPECT_EQ(l.thermo("c_cc[5]"), 1.0);    // 2 onsets / 2 rods
+}
+
+// t_c = pi sqrt(m_r / kn) sqrt(1 + ln^2 e / pi^2): a warning above t_c / 10, an error above
+// t_c / 2 that timestep_check no turns into the warning
+TEST(PairModel, TimestepCheck)
+{
+  const double m = 2600.0 * (M_PI * 0.01 * 0.01 * 0.04 + 4.0 / 3.0 * M_PI * 1e-6);
+  const double le = std::log(0.9);
+  const double tc = M_PI * std::sqrt(0.5 * m / 2.8e6) * std::sqrt(1.0 + le * le / (M_PI * M_PI));
+  auto run_with = [&](double dt, const std::string &style) {
+    Lammps l;
+    setup_rods(l,
+               {{1, 0.02, 0.04, 2600, {-0.1, 0, 0}, {0, 0, 1}, {0, 0, 0}, {0, 0, 0}},
+                {1, 0.02, 0.04, 2600, {0.1, 0, 0}, {0, 0, 1}, {0, 0, 0}, {0, 0, 0}}},
+               style, {"* * kn 2.8e6 en 0.9"});
+    char line[64];
+    std::snprintf(line, sizeof(line), "timestep %.12g", dt);
+    l.cmd(line);
+    return l.error_of("run 0");
+  };
+  EXPECT_EQ(run_with(tc / 20.0, "spherocyl/hooke"), "");
+  const std::string err = run_with(0.6 * tc, "spherocyl/hooke");
+  EXPECT_NE(err.find("above t_c/2"), std::string::npos) << err;
+  EXPECT_NE(err.find("0.6 collision times"), std::string::npos) << err;
+  EXPECT_EQ(run_with(0.6 * tc, "spherocyl/hooke timestep_check no"), "");
+}
+
+TEST(PairModel, BadKeywords)
+{
+  Lammps l;
+  l.cmds({"units si", "atom_style spherocyl", "region b block 0 1 0 1 0 1", "create_box 1 b"});
+  EXPECT_NE(l.error_of("pair_style spherocyl/hooke parallel 95").find("must be in [0, 90)"),
+            std::string::npos);
+  EXPECT_NE(l.error_of("pair_style spherocyl/hooke trim_skin -1").find("must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(l.error_of("pair_style spherocyl/hooke neigh_trim maybe").find("maybe"),
+            std::string::npos);
+  Lammps m;
+  m.cmds({"units si", "atom_style spherocyl", "region b block 0 1 0 1 0 1", "create_box 1 b"});
+  EXPECT_NE(m.error_of("compute c all contacts/spherocyl").find("requires pair_style"),
+            std::string::npos);
+}
