@@ -529,33 +529,35 @@ void AtomVecSpherocylKokkos::pack_comm_self_bonus_kokkos(const int &n,
   else copy_extra_self<LMPHostType>(n, list, nfirst);
 }
 
+template <class D>
+void AtomVecSpherocylKokkos::copy_extra_self_fused(int n, const DAT::tdual_int_2d_lr &list, const DAT::tdual_int_1d &sendnum_scan, const DAT::tdual_int_1d &firstrecv, const DAT::tdual_int_1d &g2l)
+{
+  sync(space_of<D>(), SPHEROCYL_QUAT_MASK);
+  const auto quat = k_quat.template view<D>();
+  const auto l = list.template view<D>();
+  const auto scan = sendnum_scan.template view<D>();
+  const auto first = firstrecv.template view<D>();
+  const auto g = g2l.template view<D>();
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<D>(0, n), KOKKOS_LAMBDA(const int &ii) {
+        int iswap = 0;
+        while (ii >= scan(iswap)) iswap++;
+        const int i = (iswap > 0) ? ii - scan(iswap - 1) : ii;
+        const int nlocal = first(0);
+        int j = l(iswap, i);
+        if (j >= nlocal) j = g(j - nlocal);
+        for (int k = 0; k < 4; k++) quat(i + first(iswap), k) = quat(j, k);
+      });
+  modified(space_of<D>(), SPHEROCYL_QUAT_MASK);
+}
+
 // one proc, all swaps in one launch (CommKokkos::forward_comm_device)
 void AtomVecSpherocylKokkos::pack_comm_self_fused_bonus_kokkos(
     const int &n, const DAT::tdual_int_2d_lr &list, const DAT::tdual_int_1d &sendnum_scan,
     const DAT::tdual_int_1d &firstrecv, const DAT::tdual_int_1d &g2l)
 {
-  auto run = [&](auto device) {
-    using D = decltype(device);
-    sync(space_of<D>(), SPHEROCYL_QUAT_MASK);
-    const auto quat = k_quat.template view<D>();
-    const auto l = list.template view<D>();
-    const auto scan = sendnum_scan.template view<D>();
-    const auto first = firstrecv.template view<D>();
-    const auto g = g2l.template view<D>();
-    Kokkos::parallel_for(
-        Kokkos::RangePolicy<D>(0, n), KOKKOS_LAMBDA(const int &ii) {
-          int iswap = 0;
-          while (ii >= scan(iswap)) iswap++;
-          const int i = (iswap > 0) ? ii - scan(iswap - 1) : ii;
-          const int nlocal = first(0);
-          int j = l(iswap, i);
-          if (j >= nlocal) j = g(j - nlocal);
-          for (int k = 0; k < 4; k++) quat(i + first(iswap), k) = quat(j, k);
-        });
-    modified(space_of<D>(), SPHEROCYL_QUAT_MASK);
-  };
-  if (comm_space() == Device) run(LMPDeviceType());
-  else run(LMPHostType());
+  if (comm_space() == Device) copy_extra_self_fused<LMPDeviceType>(n, list, sendnum_scan, firstrecv, g2l);
+  else copy_extra_self_fused<LMPHostType>(n, list, sendnum_scan, firstrecv, g2l);
 }
 
 void AtomVecSpherocylKokkos::pack_border_bonus_kokkos(int n, DAT::tdual_int_1d k_sendlist,
@@ -758,27 +760,68 @@ void AtomVecSpherocylKokkos::unpack_comm_vel_kokkos(const int &n, const int &nfi
   else unpack_comm_impl<LMPDeviceType>(n, nfirst, buf, true);
 }
 
+template <class D>
+void AtomVecSpherocylKokkos::comm_self_on(int n, const DAT::tdual_int_1d &list, int nfirst, int pbc_flag, const int *pbc)
+{
+  const SwapShift s = comm_shift(domain, pbc_flag, pbc, 0, 0, h_rate);
+  atomKK->sync(space_of<D>(), X_MASK);
+  const StandardViews<D> a(atomKK);
+  const auto l = list.template view<D>();
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<D>(0, n), KOKKOS_LAMBDA(const int &i) {
+        const int j = l(i);
+        for (int k = 0; k < 3; k++) a.x(i + nfirst, k) = a.x(j, k) + s.dx[k];
+      });
+  atomKK->modified(space_of<D>(), X_MASK);
+  copy_extra_self<D>(n, list, nfirst);
+}
+
 int AtomVecSpherocylKokkos::pack_comm_self(const int &n, const DAT::tdual_int_1d &list,
                                            const int nfirst, const int &pbc_flag,
                                            const int pbc[])
 {
-  const SwapShift s = comm_shift(domain, pbc_flag, pbc, 0, 0, h_rate);
-  auto run = [&](auto device) {
-    using D = decltype(device);
-    atomKK->sync(space_of<D>(), X_MASK);
-    const StandardViews<D> a(atomKK);
-    const auto l = list.template view<D>();
-    Kokkos::parallel_for(
-        Kokkos::RangePolicy<D>(0, n), KOKKOS_LAMBDA(const int &i) {
-          const int j = l(i);
-          for (int k = 0; k < 3; k++) a.x(i + nfirst, k) = a.x(j, k) + s.dx[k];
-        });
-    atomKK->modified(space_of<D>(), X_MASK);
-    copy_extra_self<D>(n, list, nfirst);
-  };
-  if (comm_space() != Device) run(LMPHostType());
-  else run(LMPDeviceType());
+  if (comm_space() != Device) comm_self_on<LMPHostType>(n, list, nfirst, pbc_flag, pbc);
+  else comm_self_on<LMPDeviceType>(n, list, nfirst, pbc_flag, pbc);
   return n * (comm_offset(false) + EXTRA_COMM);
+}
+
+template <class D>
+void AtomVecSpherocylKokkos::comm_self_fused_on(int n, const DAT::tdual_int_2d &list, const DAT::tdual_int_1d &sendnum_scan, const DAT::tdual_int_1d &firstrecv, const DAT::tdual_int_1d &pbc_flag, const DAT::tdual_int_2d &pbc, const DAT::tdual_int_1d &g2l)
+{
+  const X_FLOAT xprd = domain->xprd, yprd = domain->yprd, zprd = domain->zprd;
+  const X_FLOAT xy = domain->xy, xz = domain->xz, yz = domain->yz;
+  atomKK->sync(space_of<D>(), X_MASK);
+  sync(space_of<D>(), SPHEROCYL_QUAT_MASK);
+  const StandardViews<D> a(atomKK);
+  const auto quat = k_quat.template view<D>();
+  const auto l = list.template view<D>();
+  const auto pb = pbc.template view<D>();
+  const auto pf = pbc_flag.template view<D>();
+  const auto first = firstrecv.template view<D>();
+  const auto scan = sendnum_scan.template view<D>();
+  const auto g = g2l.template view<D>();
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<D>(0, n), KOKKOS_LAMBDA(const int &ii) {
+        int iswap = 0;
+        while (ii >= scan(iswap)) iswap++;
+        const int i = (iswap > 0) ? ii - scan(iswap - 1) : ii;
+        const int nf = first(iswap);
+        const int nlocal = first(0);
+        int j = l(iswap, i);
+        if (j >= nlocal) j = g(j - nlocal);
+        X_FLOAT dx = 0.0, dy = 0.0, dz = 0.0;
+        if (pf(ii)) {
+          dx = pb(ii, 0) * xprd + pb(ii, 5) * xy + pb(ii, 4) * xz;
+          dy = pb(ii, 1) * yprd + pb(ii, 3) * yz;
+          dz = pb(ii, 2) * zprd;
+        }
+        a.x(i + nf, 0) = a.x(j, 0) + dx;
+        a.x(i + nf, 1) = a.x(j, 1) + dy;
+        a.x(i + nf, 2) = a.x(j, 2) + dz;
+        for (int k = 0; k < 4; k++) quat(i + nf, k) = quat(j, k);
+      });
+  atomKK->modified(space_of<D>(), X_MASK);
+  modified(space_of<D>(), SPHEROCYL_QUAT_MASK);
 }
 
 // one proc, all swaps in one launch (CommKokkos::forward_comm_device, no ghost velocities)
@@ -789,45 +832,8 @@ int AtomVecSpherocylKokkos::pack_comm_self_fused(const int &n, const DAT::tdual_
                                                  const DAT::tdual_int_2d &pbc,
                                                  const DAT::tdual_int_1d &g2l)
 {
-  const X_FLOAT xprd = domain->xprd, yprd = domain->yprd, zprd = domain->zprd;
-  const X_FLOAT xy = domain->xy, xz = domain->xz, yz = domain->yz;
-  auto run = [&](auto device) {
-    using D = decltype(device);
-    atomKK->sync(space_of<D>(), X_MASK);
-    sync(space_of<D>(), SPHEROCYL_QUAT_MASK);
-    const StandardViews<D> a(atomKK);
-    const auto quat = k_quat.template view<D>();
-    const auto l = list.template view<D>();
-    const auto pb = pbc.template view<D>();
-    const auto pf = pbc_flag.template view<D>();
-    const auto first = firstrecv.template view<D>();
-    const auto scan = sendnum_scan.template view<D>();
-    const auto g = g2l.template view<D>();
-    Kokkos::parallel_for(
-        Kokkos::RangePolicy<D>(0, n), KOKKOS_LAMBDA(const int &ii) {
-          int iswap = 0;
-          while (ii >= scan(iswap)) iswap++;
-          const int i = (iswap > 0) ? ii - scan(iswap - 1) : ii;
-          const int nf = first(iswap);
-          const int nlocal = first(0);
-          int j = l(iswap, i);
-          if (j >= nlocal) j = g(j - nlocal);
-          X_FLOAT dx = 0.0, dy = 0.0, dz = 0.0;
-          if (pf(ii)) {
-            dx = pb(ii, 0) * xprd + pb(ii, 5) * xy + pb(ii, 4) * xz;
-            dy = pb(ii, 1) * yprd + pb(ii, 3) * yz;
-            dz = pb(ii, 2) * zprd;
-          }
-          a.x(i + nf, 0) = a.x(j, 0) + dx;
-          a.x(i + nf, 1) = a.x(j, 1) + dy;
-          a.x(i + nf, 2) = a.x(j, 2) + dz;
-          for (int k = 0; k < 4; k++) quat(i + nf, k) = quat(j, k);
-        });
-    atomKK->modified(space_of<D>(), X_MASK);
-    modified(space_of<D>(), SPHEROCYL_QUAT_MASK);
-  };
-  if (comm_space() != Device) run(LMPHostType());
-  else run(LMPDeviceType());
+  if (comm_space() != Device) comm_self_fused_on<LMPHostType>(n, list, sendnum_scan, firstrecv, pbc_flag, pbc, g2l);
+  else comm_self_fused_on<LMPDeviceType>(n, list, sendnum_scan, firstrecv, pbc_flag, pbc, g2l);
   return n * (comm_offset(false) + EXTRA_COMM);
 }
 
@@ -926,60 +932,104 @@ void AtomVecSpherocylKokkos::unpack_border_vel_kokkos(const int &n, const int &n
   else unpack_border_impl<LMPDeviceType>(n, nfirst, buf, true);
 }
 
+template <class D>
+void AtomVecSpherocylKokkos::exchange_pack_on(int nsend, DAT::tdual_xfloat_2d &k_buf,
+                                              const DAT::tdual_int_1d &k_sendlist,
+                                              const DAT::tdual_int_1d &k_copylist)
+{
+  const int ncol = size_exchange, std_cols = size_exchange_standard();
+  const spherocyl_mask_t m = X_MASK | V_MASK | TAG_MASK | TYPE_MASK | MASK_MASK | IMAGE_MASK |
+      RADIUS_MASK | RMASS_MASK | OMEGA_MASK;
+  atomKK->sync(space_of<D>(), m);
+  const StandardViews<D> a(atomKK);
+  const auto b = rows_of<D>(k_buf, ncol);
+  const auto send = k_sendlist.template view<D>();
+  const auto copy = k_copylist.template view<D>();
+  // our fields first: the standard kernel moves atom j into the hole i
+  pack_exchange_extra<D>(nsend, k_buf, ncol, std_cols, k_sendlist, k_copylist);
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<D>(0, nsend), KOKKOS_LAMBDA(const int &s) {
+        const int i = send(s);
+        b(s, 0) = ncol;
+        for (int k = 0; k < 3; k++) b(s, 1 + k) = a.x(i, k);
+        for (int k = 0; k < 3; k++) b(s, 4 + k) = a.v(i, k);
+        b(s, 7) = d_ubuf(a.tag(i)).d;
+        b(s, 8) = d_ubuf(a.type(i)).d;
+        b(s, 9) = d_ubuf(a.mask(i)).d;
+        b(s, 10) = d_ubuf(a.image(i)).d;
+        b(s, 11) = a.radius(i);
+        b(s, 12) = a.rmass(i);
+        for (int k = 0; k < 3; k++) b(s, 13 + k) = a.omega(i, k);
+        const int j = copy(s);
+        if (j > -1) {
+          for (int k = 0; k < 3; k++) {
+            a.x(i, k) = a.x(j, k);
+            a.v(i, k) = a.v(j, k);
+            a.omega(i, k) = a.omega(j, k);
+          }
+          a.tag(i) = a.tag(j);
+          a.type(i) = a.type(j);
+          a.mask(i) = a.mask(j);
+          a.image(i) = a.image(j);
+          a.radius(i) = a.radius(j);
+          a.rmass(i) = a.rmass(j);
+        }
+      });
+  atomKK->modified(space_of<D>(), m);
+}
+
 int AtomVecSpherocylKokkos::pack_exchange_kokkos(const int &nsend, DAT::tdual_xfloat_2d &k_buf,
                                                  DAT::tdual_int_1d k_sendlist,
                                                  DAT::tdual_int_1d k_copylist,
                                                  ExecutionSpace space)
 {
-  const int ncol = size_exchange, std_cols = size_exchange_standard();
+  const int ncol = size_exchange;
   const int bcol = k_buf.view<LMPHostType>().extent(1);
   if (nsend > (int) (k_buf.view<LMPHostType>().extent(0) * bcol) / ncol)
     k_buf.resize(nsend * ncol / bcol + 1, bcol);
+  if (space == Host) exchange_pack_on<LMPHostType>(nsend, k_buf, k_sendlist, k_copylist);
+  else exchange_pack_on<LMPDeviceType>(nsend, k_buf, k_sendlist, k_copylist);
+  return nsend * ncol;
+}
 
+template <class D>
+void AtomVecSpherocylKokkos::exchange_unpack_on(int nrows, DAT::tdual_xfloat_2d &k_buf, int dim,
+                                                double lo, double hi,
+                                                DAT::tdual_int_1d &k_indices)
+{
+  const int ncol = size_exchange;
   const spherocyl_mask_t m = X_MASK | V_MASK | TAG_MASK | TYPE_MASK | MASK_MASK | IMAGE_MASK |
       RADIUS_MASK | RMASS_MASK | OMEGA_MASK;
-  auto run = [&](auto device) {
-    using D = decltype(device);
-    atomKK->sync(space_of<D>(), m);
-    const StandardViews<D> a(atomKK);
-    const auto b = rows_of<D>(k_buf, ncol);
-    const auto send = k_sendlist.template view<D>();
-    const auto copy = k_copylist.template view<D>();
-    // our fields first: the standard kernel moves atom j into the hole i
-    pack_exchange_extra<D>(nsend, k_buf, ncol, std_cols, k_sendlist, k_copylist);
-    Kokkos::parallel_for(
-        Kokkos::RangePolicy<D>(0, nsend), KOKKOS_LAMBDA(const int &s) {
-          const int i = send(s);
-          b(s, 0) = ncol;
-          for (int k = 0; k < 3; k++) b(s, 1 + k) = a.x(i, k);
-          for (int k = 0; k < 3; k++) b(s, 4 + k) = a.v(i, k);
-          b(s, 7) = d_ubuf(a.tag(i)).d;
-          b(s, 8) = d_ubuf(a.type(i)).d;
-          b(s, 9) = d_ubuf(a.mask(i)).d;
-          b(s, 10) = d_ubuf(a.image(i)).d;
-          b(s, 11) = a.radius(i);
-          b(s, 12) = a.rmass(i);
-          for (int k = 0; k < 3; k++) b(s, 13 + k) = a.omega(i, k);
-          const int j = copy(s);
-          if (j > -1) {
-            for (int k = 0; k < 3; k++) {
-              a.x(i, k) = a.x(j, k);
-              a.v(i, k) = a.v(j, k);
-              a.omega(i, k) = a.omega(j, k);
-            }
-            a.tag(i) = a.tag(j);
-            a.type(i) = a.type(j);
-            a.mask(i) = a.mask(j);
-            a.image(i) = a.image(j);
-            a.radius(i) = a.radius(j);
-            a.rmass(i) = a.rmass(j);
-          }
-        });
-    atomKK->modified(space_of<D>(), m);
-  };
-  if (space == Host) run(LMPHostType());
-  else run(LMPDeviceType());
-  return nsend * ncol;
+  atomKK->sync(space_of<D>(), m);
+  k_count.template modify<LMPHostType>();
+  k_count.template sync<D>();
+  const StandardViews<D> a(atomKK);
+  const auto b = rows_of<D>(k_buf, ncol);
+  const auto count = k_count.template view<D>();
+  const auto idx = k_indices.template view<D>();
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<D>(0, nrows), KOKKOS_LAMBDA(const int &r) {
+        const X_FLOAT xd = b(r, dim + 1);
+        int i = -1;
+        if (xd >= lo && xd < hi) {
+          i = Kokkos::atomic_fetch_add(&count(0), 1);
+          for (int k = 0; k < 3; k++) a.x(i, k) = b(r, 1 + k);
+          for (int k = 0; k < 3; k++) a.v(i, k) = b(r, 4 + k);
+          a.tag(i) = (tagint) d_ubuf(b(r, 7)).i;
+          a.type(i) = (int) d_ubuf(b(r, 8)).i;
+          a.mask(i) = (int) d_ubuf(b(r, 9)).i;
+          a.image(i) = (imageint) d_ubuf(b(r, 10)).i;
+          a.radius(i) = b(r, 11);
+          a.rmass(i) = b(r, 12);
+          for (int k = 0; k < 3; k++) a.omega(i, k) = b(r, 13 + k);
+        }
+        idx(r) = i;
+      });
+  k_count.template modify<D>();
+  k_count.template sync<LMPHostType>();
+  k_indices.template modify<D>();
+  atomKK->modified(space_of<D>(), m);
+  unpack_exchange_extra<D>(nrows, k_buf, ncol, size_exchange_standard(), k_indices);
 }
 
 int AtomVecSpherocylKokkos::unpack_exchange_kokkos(DAT::tdual_xfloat_2d &k_buf, int nrecv,
@@ -987,51 +1037,15 @@ int AtomVecSpherocylKokkos::unpack_exchange_kokkos(DAT::tdual_xfloat_2d &k_buf, 
                                                    ExecutionSpace space,
                                                    DAT::tdual_int_1d &k_indices)
 {
-  const int ncol = size_exchange, nrows = nrecv / ncol;
+  const int nrows = nrecv / size_exchange;
   while (nlocal + nrows >= nmax) grow(0);
-
-  const spherocyl_mask_t m = X_MASK | V_MASK | TAG_MASK | TYPE_MASK | MASK_MASK | IMAGE_MASK |
-      RADIUS_MASK | RMASS_MASK | OMEGA_MASK;
   // our fields need the destination of each received atom: make the indices if the caller
   // did not ask for them
   if (k_indices.view_host().data() == nullptr || (int) k_indices.extent(0) < nrows)
     k_indices = DAT::tdual_int_1d("atom:exchange_indices", nrows);
   k_count.view_host()(0) = nlocal;
-  auto run = [&](auto device) {
-    using D = decltype(device);
-    atomKK->sync(space_of<D>(), m);
-    k_count.template modify<LMPHostType>();
-    k_count.template sync<D>();
-    const StandardViews<D> a(atomKK);
-    const auto b = rows_of<D>(k_buf, ncol);
-    const auto count = k_count.template view<D>();
-    const auto idx = k_indices.template view<D>();
-    Kokkos::parallel_for(
-        Kokkos::RangePolicy<D>(0, nrows), KOKKOS_LAMBDA(const int &r) {
-          const X_FLOAT xd = b(r, dim + 1);
-          int i = -1;
-          if (xd >= lo && xd < hi) {
-            i = Kokkos::atomic_fetch_add(&count(0), 1);
-            for (int k = 0; k < 3; k++) a.x(i, k) = b(r, 1 + k);
-            for (int k = 0; k < 3; k++) a.v(i, k) = b(r, 4 + k);
-            a.tag(i) = (tagint) d_ubuf(b(r, 7)).i;
-            a.type(i) = (int) d_ubuf(b(r, 8)).i;
-            a.mask(i) = (int) d_ubuf(b(r, 9)).i;
-            a.image(i) = (imageint) d_ubuf(b(r, 10)).i;
-            a.radius(i) = b(r, 11);
-            a.rmass(i) = b(r, 12);
-            for (int k = 0; k < 3; k++) a.omega(i, k) = b(r, 13 + k);
-          }
-          idx(r) = i;
-        });
-    k_count.template modify<D>();
-    k_count.template sync<LMPHostType>();
-    k_indices.template modify<D>();
-    atomKK->modified(space_of<D>(), m);
-    unpack_exchange_extra<D>(nrows, k_buf, ncol, size_exchange_standard(), k_indices);
-  };
-  if (space == Host) run(LMPHostType());
-  else run(LMPDeviceType());
+  if (space == Host) exchange_unpack_on<LMPHostType>(nrows, k_buf, dim, lo, hi, k_indices);
+  else exchange_unpack_on<LMPDeviceType>(nrows, k_buf, dim, lo, hi, k_indices);
   return k_count.view_host()(0);
 }
 

@@ -109,7 +109,8 @@ class AtomVecSpherocylKokkos : public AtomVecKokkos, public AtomVecSpherocyl {
   // columns of our fields in the comm buffers, after the standard ones
   enum Extra { EXTRA_COMM = 4, EXTRA_BORDER = 5, EXTRA_EXCHANGE = 13 };
 
- private:
+ // the kernels of the methods above (public: CUDA allows device lambdas only in public
+ // member functions)
   template <class DeviceType> void pack_extra(int n, const DAT::tdual_int_1d &list,
                                               const tdual_comm_buf &buf, int ncol, int offset,
                                               int what);
@@ -123,6 +124,12 @@ class AtomVecSpherocylKokkos : public AtomVecKokkos, public AtomVecSpherocyl {
   template <class DeviceType>
   void unpack_exchange_extra(int nrecv, const tdual_comm_buf &buf, int ncol, int offset,
                              const DAT::tdual_int_1d &indices);
+#if SPHEROCYL_KOKKOS_API >= 2
+  template <class D>
+  void copy_extra_self_fused(int n, const DAT::tdual_int_2d_lr &list,
+                             const DAT::tdual_int_1d &sendnum_scan,
+                             const DAT::tdual_int_1d &firstrecv, const DAT::tdual_int_1d &g2l);
+#endif
   int comm_offset(bool vel) const;
   int border_offset(bool vel) const;
   ExecutionSpace comm_space() const;
@@ -139,6 +146,20 @@ class AtomVecSpherocylKokkos : public AtomVecKokkos, public AtomVecSpherocyl {
   template <class DeviceType>
   void unpack_border_impl(int n, int nfirst, const DAT::tdual_xfloat_2d &buf, bool vel);
   int size_exchange_standard() const;
+  template <class D>
+  void comm_self_on(int n, const DAT::tdual_int_1d &list, int nfirst, int pbc_flag,
+                    const int *pbc);
+  template <class D>
+  void comm_self_fused_on(int n, const DAT::tdual_int_2d &list,
+                          const DAT::tdual_int_1d &sendnum_scan,
+                          const DAT::tdual_int_1d &firstrecv, const DAT::tdual_int_1d &pbc_flag,
+                          const DAT::tdual_int_2d &pbc, const DAT::tdual_int_1d &g2l);
+  template <class D>
+  void exchange_pack_on(int nsend, DAT::tdual_xfloat_2d &k_buf,
+                        const DAT::tdual_int_1d &k_sendlist, const DAT::tdual_int_1d &k_copylist);
+  template <class D>
+  void exchange_unpack_on(int nrows, DAT::tdual_xfloat_2d &k_buf, int dim, double lo, double hi,
+                          DAT::tdual_int_1d &k_indices);
 #endif
 };
 

@@ -221,28 +221,37 @@ template <int NEIGHFLAG, int HISTORY, int STATS, int EVFLAG>
 void PairSpherocylHookeKokkos<DeviceType>::launch(int inum, SpherocylPairSums &sums)
 {
   // a full list never writes j, whatever newton says
-  auto run = [&](auto tag) {
-    using Tag = decltype(tag);
-    auto policy = Kokkos::RangePolicy<DeviceType, Tag>(0, inum);
-    if (EVFLAG) {
-      Kokkos::parallel_reduce(policy, *this, sums);
-      if (STATS) Kokkos::deep_copy(d_sums, sums);
-    } else if (STATS) {
-      Kokkos::parallel_reduce(policy, *this, d_sums);
-    } else {
-      Kokkos::parallel_for(policy, *this);
-    }
-    if (STATS) {
-      auto s = d_sums;
-      auto total = d_onsets_total;
-      Kokkos::parallel_for(
-          Kokkos::RangePolicy<DeviceType>(0, 1), KOKKOS_LAMBDA(const int) { total() += s().onsets; });
-    }
-  };
   if (NEIGHFLAG != FULL && newton_pair_kk)
-    run(TagPairSpherocylHookeCompute<NEIGHFLAG, 1, HISTORY, STATS, EVFLAG>());
+    launch_tagged<TagPairSpherocylHookeCompute<NEIGHFLAG, 1, HISTORY, STATS, EVFLAG>, STATS,
+                  EVFLAG>(inum, sums);
   else
-    run(TagPairSpherocylHookeCompute<NEIGHFLAG, 0, HISTORY, STATS, EVFLAG>());
+    launch_tagged<TagPairSpherocylHookeCompute<NEIGHFLAG, 0, HISTORY, STATS, EVFLAG>, STATS,
+                  EVFLAG>(inum, sums);
+}
+
+template <class DeviceType>
+template <class Tag, int STATS, int EVFLAG>
+void PairSpherocylHookeKokkos<DeviceType>::launch_tagged(int inum, SpherocylPairSums &sums)
+{
+  auto policy = Kokkos::RangePolicy<DeviceType, Tag>(0, inum);
+  if (EVFLAG) {
+    Kokkos::parallel_reduce(policy, *this, sums);
+    if (STATS) Kokkos::deep_copy(d_sums, sums);
+  } else if (STATS) {
+    Kokkos::parallel_reduce(policy, *this, d_sums);
+  } else {
+    Kokkos::parallel_for(policy, *this);
+  }
+  if (STATS) accumulate_onsets();
+}
+
+// the device's running total of onsets += this force call's
+template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::accumulate_onsets()
+{
+  auto s = d_sums;
+  auto total = d_onsets_total;
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<DeviceType>(0, 1), KOKKOS_LAMBDA(const int) { total() += s().onsets; });
 }
 
 /* ---------------------------------------------------------------------- */

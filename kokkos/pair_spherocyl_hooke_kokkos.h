@@ -60,6 +60,8 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   double init_one(int, int) override;
   SpherocylKernel::ContactStats contact_stats() override;
   double *contact_counts() override;
+  // public: device lambdas may not sit in protected or private members (CUDA)
+  void accumulate_onsets();
 
   template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int STATS, int EVFLAG>
   KOKKOS_INLINE_FUNCTION void
@@ -118,6 +120,7 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
 
   template <int NEIGHFLAG, int HISTORY, int STATS, int EVFLAG>
   void launch(int inum, SpherocylPairSums &sums);
+  template <class Tag, int STATS, int EVFLAG> void launch_tagged(int inum, SpherocylPairSums &sums);
   template <int NEIGHFLAG, int NEWTON_PAIR>
   KOKKOS_INLINE_FUNCTION double pair_weight(int j) const;
 };
