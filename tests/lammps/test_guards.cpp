@@ -107,6 +107,9 @@ TEST(Guards, SphereStylesOnRodsStop)
   };
   for (const auto &c : cases) {
     const std::string err = err_with(c.line);
+    // a style of a package this LAMMPS was built without (the Kokkos CI stage has no
+    // ASPHERE): nothing to guard
+    if (err.find("which is not enabled in this LAMMPS binary") != std::string::npos) continue;
     EXPECT_HAS(err, c.name + " ");
     EXPECT_HAS(err, "would treat the rods of");
     EXPECT_HAS(err, c.alternative);
