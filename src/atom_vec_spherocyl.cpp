@@ -8,6 +8,7 @@
 #include "error.h"
 #include "spherocyl_guards.h"
 #include "spherocyl_inertia.h"
+#include "spherocyl_math.h"
 
 #include <cmath>
 
@@ -193,17 +194,31 @@ int AtomVecSpherocyl::property_atom(const std::string &name)
 {
   if (name == "length") return 0;
   if (name == "density") return 1;
+  if (name == "wbodyx") return 2;
+  if (name == "wbodyy") return 3;
+  if (name == "wbodyz") return 4;
   return -1;
 }
 
+// length, density, and the body-frame angular velocity R(q)^T omega (body z = rod axis:
+// wbodyz is the spin about the axis, wbodyx/y the tumbling)
 void AtomVecSpherocyl::pack_property_atom(int index, double *buf, int nvalues, int groupbit)
 {
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   int n = 0;
   for (int i = 0; i < nlocal; i++) {
-    if (mask[i] & groupbit) buf[n] = (index == 0) ? length[i] : rho[i];
-    else buf[n] = 0.0;
+    double value = 0.0;
+    if (mask[i] & groupbit) {
+      if (index == 0) value = length[i];
+      else if (index == 1) value = rho[i];
+      else {
+        double wb[3];
+        SpherocylKernel::quat_rotate_inverse(quat[i], omega[i], wb);
+        value = wb[index - 2];
+      }
+    }
+    buf[n] = value;
     n += nvalues;
   }
 }

@@ -44,7 +44,7 @@ constexpr char USE_FINCHAM[] = "fix nve/fincham";
 constexpr char USE_FINCHAM_T[] = "fix nve/fincham (with fix langevin as a thermostat)";
 constexpr char USE_WALL[] = "fix wall/spherocyl (in preparation) or, for now, a wall of frozen "
                             "spheres (length 0) that the pair style sees";
-constexpr char USE_CONTACTS[] = "compute contacts/spherocyl (in preparation)";
+constexpr char USE_CONTACTS[] = "compute contacts/spherocyl";
 
 const Guard FIX_GUARDS[] = {
     {"nve/sphere", false, GROUP, WHY_NVE_SPHERE, USE_FINCHAM},
