@@ -4,14 +4,14 @@ edges, and a T-shaped (end-on-side) collision, whose closest point is a rod end.
 Used by run_bench.py to document what the BODY peer does; prints one line per case."""
 
 import os
-import re
 import subprocess
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import gas  # noqa: E402
+import gas  # noqa: E402  (also puts tools/ on the path)
+from hcs import lammpslog  # noqa: E402
 
 INPUT = """units si
 boundary p p p
@@ -58,9 +58,9 @@ def run(lmp, workdir, name, axis2, z2, steps):
                              dt=repr(gas.DT), steps=steps))
     out = subprocess.run([lmp, "-in", inp, "-log", "none", "-echo", "none"],
                          capture_output=True, text=True, cwd=workdir).stdout
-    rows = re.findall(r"^\s+\d+\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$", out, re.M)
-    (ke0, v10, v20, dz0), (ke1, v11, v21, dz1) = [tuple(map(float, r)) for r in rows[-2:]]
-    return (v21 - v11) / (v10 - v20), dz0, dz1
+    th = lammpslog.parse_thermo(out.splitlines())[-1]
+    v1, v2, dz = th["v_vz1"], th["v_vz2"], th["v_dz"]
+    return (v2[-1] - v1[-1]) / (v1[0] - v2[0]), dz[0], dz[-1]
 
 
 def checks(lmp, workdir):

@@ -30,7 +30,8 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import body_pair  # noqa: E402
-import gas  # noqa: E402
+import gas  # noqa: E402  (also puts tools/ on the path)
+from hcs import lammpslog  # noqa: E402
 
 # name: (label, input file, data style, xi, per-style variables)
 CASES = {
@@ -119,17 +120,14 @@ def command(args, case, n, ranks, steps, data, log):
     return ["/usr/bin/time", "-v"] + pre + lmp
 
 
-LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
-
-
 def parse(log, stderr):
     out = {}
     text = open(log).read() if os.path.exists(log) else ""
-    m = LOOP.search(text)
-    if m:
-        out["loop"] = float(m.group(1))
-        out["steps"] = int(m.group(3))
-        out["natoms"] = int(m.group(4))
+    loops = lammpslog.loop_times(text)
+    if loops:
+        out["loop"] = loops[0]["time"]
+        out["steps"] = loops[0]["steps"]
+        out["natoms"] = loops[0]["atoms"]
     m = re.search(r"([0-9.]+)% CPU use", text)
     if m:
         out["cpu"] = float(m.group(1))
@@ -143,11 +141,12 @@ def parse(log, stderr):
     m = re.search(r"Total # of neighbors = (\d+)", text)
     if m:
         out["neighbors"] = int(m.group(1))
-    # thermo: first and last kinetic energy (column 2)
-    rows = re.findall(r"^\s+\d+\s+([-0-9.eE+]+|nan|-?inf)", text.split("Loop time")[0]
-                      if "Loop time" in text else text, re.M)
-    if len(rows) >= 2:
-        out["ke0"], out["ke1"] = float(rows[0]), float(rows[-1])
+    # thermo of the first run: first and last kinetic energy (column 2)
+    blocks = lammpslog.parse_thermo(text.splitlines())
+    if blocks and len(blocks[0]) >= 2:
+        ke = list(blocks[0].values())[1]
+        if len(ke) >= 2:
+            out["ke0"], out["ke1"] = float(ke[0]), float(ke[-1])
     m = re.search(r"Maximum resident set size \(kbytes\): (\d+)", stderr)
     if m:
         out["rss_mb"] = int(m.group(1)) / 1024.0

@@ -1,10 +1,14 @@
-"""Readers for what the HCS inputs write: log files (thermo blocks and HCS_INFO lines),
-fix ave/time series files (PREFIX.temps) and text dumps (PREFIX.vel.STEP)."""
+"""Readers of LAMMPS output: log files and screen output (thermo blocks, "Loop time" lines,
+HCS_INFO lines), fix ave/time series files (PREFIX.temps) and the HCS velocity dumps
+(PREFIX.vel.STEP, read with lammpsdump). The one log reader of the tools, the benchmarks and
+the tests."""
 import glob
 import os
 import re
 
 import numpy as np
+
+from . import lammpsdump
 
 
 def _number(s):
@@ -39,29 +43,44 @@ def cooling_info(log_path):
 
 def read_thermo(log_path):
     """Thermo blocks of a LAMMPS log: a list of dicts column -> numpy array, one per run."""
-    blocks, cols, rows = [], None, []
     with open(log_path) as f:
-        for line in f:
-            words = line.split()
-            if words and words[0] == "Step":
-                cols, rows = words, []
+        return parse_thermo(f)
+
+
+def parse_thermo(lines):
+    """Thermo blocks of LAMMPS output lines (a log file or captured screen output)."""
+    blocks, cols, rows = [], None, []
+    for line in lines:
+        words = line.split()
+        if words and words[0] == "Step":
+            cols, rows = words, []
+            continue
+        if cols is not None:
+            if line.startswith("Loop time") or not words:
+                if rows:
+                    blocks.append({c: np.array([r[k] for r in rows])
+                                   for k, c in enumerate(cols)})
+                cols, rows = None, []
                 continue
-            if cols is not None:
-                if line.startswith("Loop time") or not words:
-                    if rows:
-                        blocks.append({c: np.array([r[k] for r in rows])
-                                       for k, c in enumerate(cols)})
-                    cols, rows = None, []
-                    continue
-                try:
-                    vals = [float(w) for w in words]
-                except ValueError:
-                    continue    # warnings interleaved with thermo output
-                if len(vals) == len(cols):
-                    rows.append(vals)
+            try:
+                vals = [float(w) for w in words]
+            except ValueError:
+                continue    # warnings interleaved with thermo output
+            if len(vals) == len(cols):
+                rows.append(vals)
     if cols is not None and rows:
         blocks.append({c: np.array([r[k] for r in rows]) for k, c in enumerate(cols)})
     return blocks
+
+
+LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+
+
+def loop_times(text):
+    """Each run's "Loop time of T on P procs for S steps with N atoms" line of LAMMPS output
+    text, as dicts with keys time, procs, steps, atoms."""
+    return [{"time": float(t), "procs": int(p), "steps": int(s), "atoms": int(n)}
+            for t, p, s, n in LOOP.findall(text)]
 
 
 def _clean(name):
@@ -89,22 +108,11 @@ def read_series(path):
     return {n: data[:, k] for k, n in enumerate(names)}
 
 
-def read_dump(path):
-    """One-snapshot text dump (dump custom): (timestep, dict column -> array)."""
-    with open(path) as f:
-        lines = f.readlines()
-    step = int(lines[lines.index("ITEM: TIMESTEP\n") + 1])
-    k = next(i for i, ln in enumerate(lines) if ln.startswith("ITEM: ATOMS"))
-    cols = lines[k].split()[2:]
-    data = np.loadtxt(lines[k + 1:], ndmin=2)
-    return step, {c: data[:, j] for j, c in enumerate(cols)}
-
-
 def velocity_snapshots(prefix):
     """All PREFIX.vel.STEP dumps, sorted by step: list of (step, columns)."""
-    paths = glob.glob(prefix + ".vel.*")
-    snaps = [read_dump(p) for p in paths if re.search(r"\.vel\.\d+$", p)]
-    return sorted(snaps, key=lambda s: s[0])
+    paths = [p for p in glob.glob(prefix + ".vel.*") if re.search(r"\.vel\.\d+$", p)]
+    snaps = [lammpsdump.read_first(p, sort_by_id=False) for p in paths]
+    return sorted(((s.step, s.columns()) for s in snaps), key=lambda s: s[0])
 
 
 def exists(prefix):
