@@ -1,5 +1,5 @@
 """The benchmark gas: the material and geometry of Rubio-Largo et al. 2016 (see
-shared PHYSICS.md), and data files of one gas for three atom styles.
+doc/physics_reference.rst), and data files of one gas for three atom styles.
 
 Every style gets the same gas for a given (N, xi, seed): the same lattice sites,
 orientations and velocities. Only the file format differs:
@@ -18,7 +18,7 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
 from hcs.datafile import quat_to_axis, segment_distance  # noqa: E402
 
-# Material and state of the study (PHYSICS.md).
+# Material and state of the study (doc/physics_reference.rst, parameters).
 ETA = 0.045                    # packing fraction
 VP = ETA * 2.0**3 / 32768      # particle volume, m^3 (1.098633e-5)
 RHO = 2600.0                   # kg/m^3
@@ -46,7 +46,7 @@ def rod_geometry(xi):
 
 
 def rod_inertia(r, l):
-    """(I_perp, I_par) of a solid spherocylinder of density RHO (PHYSICS.md)."""
+    """(I_perp, I_par) of a solid spherocylinder of density RHO (doc/physics_reference.rst)."""
     ipar = RHO * math.pi * r**4 * (l / 2.0 + 8.0 * r / 15.0)
     iperp = RHO * math.pi * (l**3 * r**2 / 12.0 + l**2 * r**3 / 3.0
                              + 3.0 * l * r**4 / 4.0 + 8.0 * r**5 / 15.0)
@@ -209,7 +209,8 @@ if __name__ == "__main__":
 
 def haff_ratio(t, ke0, n, en=EN):
     """Haff's law T(t)/T(0) for the sphere gas (xi = 1) starting from translational kinetic
-    energy ke0 of n spheres (PHYSICS.md: Enskog frequency with Carnahan-Starling g)."""
+    energy ke0 of n spheres (doc/physics_reference.rst, Haff's law: Enskog frequency with
+    Carnahan-Starling g)."""
     r, _ = rod_geometry(1.0)
     vth = math.sqrt(2.0 * ke0 / (3.0 * n * MASS))
     g = (1.0 - ETA / 2.0) / (1.0 - ETA)**3

@@ -140,7 +140,7 @@ TEST(ComputeTempSpherocyl, DegreesOfFreedomAndValues)
               1e-12 * s.ktr);
 }
 
-// The paper's granular temperatures (energies per dof, PHYSICS.md) for the rods, two ways:
+// The paper's granular temperatures (energies per dof, doc/physics_reference.rst) for the rods, two ways:
 // from energies, T_tr = 2 KE_tr / (3 N), T_rot = E_tumble / N (compute erotate/spherocyl [1]);
 // or as k_B x temp/spherocyl: T_tr = dof translate with extra/dof 0, T_rot = dof rotate spin no,
 // T_tot = 3/5 T_tr + 2/5 T_rot = dof all spin no with extra/dof 0 (k_B of units si in LAMMPS

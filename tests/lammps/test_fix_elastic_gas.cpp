@@ -14,7 +14,7 @@ using namespace SpherocylTest;
 
 namespace {
 
-// paper parameters (PHYSICS.md): V_p = 1.098633e-5 m^3, xi = 3: r = 8.687630e-3 m,
+// paper parameters (doc/physics_reference.rst): V_p = 1.098633e-5 m^3, xi = 3: r = 8.687630e-3 m,
 // l = 3.475052e-2 m; m = 2.856445e-2 kg; t_c = pi sqrt(m/2 / k_n) = 2.243721e-4 s
 constexpr double DT = 2.243721e-4 / 50.0;
 constexpr int NSIDE = 7;    // 343 rods on a cubic lattice, eta = 0.045 as in the paper

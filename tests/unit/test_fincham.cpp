@@ -38,7 +38,7 @@ void run_free_top(const FreeTop &top, double T, int nsteps, StepFn step, double 
 
 const double Q0[4] = {0.8, 0.3, -0.4, 0.33};
 const double W0[3] = {1.0, 0.5, 2.0};
-// xi = 3 rod moments (PHYSICS.md), scaled: the ratio Ia / Ip = 0.178 sets the precession
+// xi = 3 rod moments (doc/physics_reference.rst, geometry), scaled: Ia / Ip = 0.178 sets the precession
 const double IP = 5.740083, IA = 1.024052;
 
 }    // namespace

@@ -1,4 +1,5 @@
-// Volume, mass and principal moments of a spherocylinder against PHYSICS.md check values
+// Volume, mass and principal moments of a spherocylinder against the check values of
+// doc/physics_reference.rst (Spherocylinder geometry and inertia)
 // and an independent Monte-Carlo-free numerical integration over slices.
 #include "spherocyl_inertia.h"
 
@@ -53,7 +54,7 @@ TEST(Inertia, PaperCheckValuesXi3)
   EXPECT_NEAR(r, 8.687630e-3, 1e-9);
   EXPECT_NEAR(l, 3.475052e-2, 1e-8);
   EXPECT_NEAR(volume(r, l), VP, 1e-12);
-  // PHYSICS.md's moments are quoted for the rounded r and l (7 significant digits)
+  // doc/physics_reference.rst's moments hold for the rounded r and l (7 significant digits)
   const double rq = 8.687630e-3, lq = 3.475052e-2;
   EXPECT_NEAR(inertia_parallel(RHO, rq, lq), 1.024052e-6, 1e-12);
   EXPECT_NEAR(inertia_perpendicular(RHO, rq, lq), 5.740083e-6, 1e-12);

@@ -1,4 +1,4 @@
-"""The paper's gas: geometry, inertia and contact parameters (see /work/shared/PHYSICS.md)."""
+"""The paper's gas: geometry, inertia and contact parameters (doc/physics_reference.rst)."""
 import math
 
 # Rubio-Largo et al. 2016, Sections 3-4.
