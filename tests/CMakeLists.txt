@@ -56,18 +56,22 @@ foreach(_src ${_script_tests})
   add_test(NAME ${_label}.${_name}
            COMMAND ${SPHEROCYL_PYTHON} ${_src} --lmp ${SPHEROCYL_LMP}
                    --mpirun ${MPIEXEC_EXECUTABLE} --workdir ${CMAKE_CURRENT_BINARY_DIR}/${_name})
-  set_tests_properties(${_label}.${_name} PROPERTIES LABELS "${_label}" SKIP_RETURN_CODE 77)
+  set_tests_properties(${_label}.${_name} PROPERTIES LABELS "${_label}" SKIP_RETURN_CODE 77
+                       ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endforeach()
 
-# Configuring with PKG_KOKKOS=on and no Kokkos available must stop with a clear message.
+# Configuring with PKG_KOKKOS=on and no Kokkos available must stop with a clear message
+# (CMAKE_DISABLE_FIND_PACKAGE_Kokkos hides a Kokkos installed in a system prefix).
 if(NOT PKG_KOKKOS)
   add_test(NAME input.configure_kokkos_missing
            COMMAND ${CMAKE_COMMAND} -S ${SPHEROCYL_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/kokkos_missing
-                   -D PKG_KOKKOS=on -D LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR}
-                   -D Kokkos_ROOT=${CMAKE_CURRENT_BINARY_DIR}/no-such-kokkos)
+                   -G ${CMAKE_GENERATOR} -D PKG_KOKKOS=on -D LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR}
+                   -D Kokkos_ROOT=${CMAKE_CURRENT_BINARY_DIR}/no-such-kokkos
+                   -D CMAKE_DISABLE_FIND_PACKAGE_Kokkos=ON)
   set_tests_properties(input.configure_kokkos_missing PROPERTIES LABELS input
     PASS_REGULAR_EXPRESSION "PKG_KOKKOS=on, but .* no installed.*Pass -D[ \n]+Kokkos_ROOT=")
 endif()
 
-# Kokkos tests: run with PKG_KOKKOS=on, reported as skipped (with the reason) otherwise.
+# Kokkos tests: run with PKG_KOKKOS=on; otherwise skipped with the reason, or failed when
+# SPHEROCYL_REQUIRE_KOKKOS=1 (tests/kokkos/CMakeLists.txt).
 add_subdirectory(kokkos)

@@ -1,19 +1,15 @@
 # Kokkos tests (label kokkos): the /kk styles against the CPU styles, run by the same lmp with
 # and without "-k on ... -sf kk". On a GPU build they use one GPU (-k on g 1), on an OpenMP or
-# Serial Kokkos build host threads (-k on t 1). Without PKG_KOKKOS they are reported as
-# skipped, with the reason. Added from tests/CMakeLists.txt by add_subdirectory(kokkos).
-set(_kk_tests test_kokkos_vs_cpu test_kokkos_energy test_kokkos_cooling)
-foreach(_name ${_kk_tests})
-  if(PKG_KOKKOS)
-    add_test(NAME kokkos.${_name}
-             COMMAND ${SPHEROCYL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${_name}.py
-                     --lmp $<TARGET_FILE:lmp> --workdir ${CMAKE_CURRENT_BINARY_DIR}/${_name})
-    set_tests_properties(kokkos.${_name} PROPERTIES LABELS kokkos SKIP_RETURN_CODE 77
-                         TIMEOUT 1800)
-  else()
-    add_test(NAME kokkos.${_name}
-             COMMAND ${SPHEROCYL_PYTHON} -c
-                     "print('SKIP: ${_name} needs a LAMMPS built with -D PKG_KOKKOS=on and a Kokkos (doc/kokkos_spherocyl.rst); this build has none'); raise SystemExit(77)")
-    set_tests_properties(kokkos.${_name} PROPERTIES LABELS kokkos SKIP_RETURN_CODE 77)
-  endif()
+# Serial Kokkos build two host threads (-k on t 2; the MPI test one thread on each of 2 ranks).
+# In a build without KOKKOS they report themselves skipped, with the reason, or fail when the
+# environment has SPHEROCYL_REQUIRE_KOKKOS=1 (CI stage 2). Added from tests/CMakeLists.txt.
+file(GLOB _kk_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_kokkos_*.py)
+foreach(_src ${_kk_tests})
+  get_filename_component(_name ${_src} NAME_WE)
+  add_test(NAME kokkos.${_name}
+           COMMAND ${SPHEROCYL_PYTHON} ${_src} --lmp $<TARGET_FILE:lmp>
+                   --mpirun ${MPIEXEC_EXECUTABLE} --workdir ${CMAKE_CURRENT_BINARY_DIR}/${_name})
+  # two threads or two ranks: ctest -j counts them as two slots
+  set_tests_properties(kokkos.${_name} PROPERTIES LABELS kokkos SKIP_RETURN_CODE 77
+                       PROCESSORS 2 TIMEOUT 1800 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endforeach()

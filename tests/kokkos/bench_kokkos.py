@@ -8,15 +8,14 @@ and the peak GPU memory seen by nvidia-smi during it.
 """
 import argparse
 import os
-import re
 import shutil
 import subprocess
 import sys
 import threading
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import kk_common as kc
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import spherocyl_testlib as tl  # noqa: E402
 
 
 class GpuMemory(threading.Thread):
@@ -39,10 +38,8 @@ class GpuMemory(threading.Thread):
 
 
 def loop_time(log):
-    txt = open(log).read()
-    m = re.findall(r'Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms', txt)
-    t, steps, natoms = m[-1]
-    return float(t), int(steps), int(natoms)
+    last = tl.lammpslog.loop_times(open(log).read())[-1]
+    return last['time'], last['steps'], last['atoms']
 
 
 def main():
@@ -52,10 +49,11 @@ def main():
     ap.add_argument('--sizes', default='32:2000,64:1000,128:400,200:200')
     ap.add_argument('--cases', default='rod:half,rod:full,sphere:half')
     a = ap.parse_args()
-    kk = kc.kokkos_args(a.lmp)
+    a.lmp = os.path.abspath(a.lmp)
+    kk = tl.kokkos_args(a.lmp)
     if kk is None:
-        print('SKIP: no KOKKOS in this lmp')
-        return kc.SKIP
+        print('no KOKKOS in this lmp: nothing to measure')
+        return 1
     os.makedirs(a.workdir, exist_ok=True)
     here = os.path.dirname(os.path.abspath(__file__))
     shutil.copy(os.path.join(here, 'in.kk_gas'), os.path.join(a.workdir, 'in.kk_gas'))
@@ -75,9 +73,9 @@ def main():
             log = f'log.bench.{style}.{neigh}.{n}'
             mon = GpuMemory()
             mon.start()
-            kc.run(a.lmp, 'in.kk_gas', a.workdir, log,
-                   extra=kk + ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off'],
-                   variables={'n': n, 'steps': steps, 'style': style})
+            tl.run_lmp(a.lmp, 'in.kk_gas', a.workdir, log=log, echo='none', timeout=1800,
+                       extra=kk + ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off'],
+                       variables={'n': n, 'steps': steps, 'style': style})
             mon.stop = True
             mon.join()
             t, s, natoms = loop_time(os.path.join(a.workdir, log))

@@ -3,16 +3,19 @@
 """Initial configurations and readers: segment distances against brute-force sampling, no
 overlaps for long rods, zero momentum, exact T_tr and T_rot, angular velocities perpendicular
 to the axis, quaternions mapping body z onto the axis, data files that read back the same
-state, the same translational state for every xi, and the log / series / dump readers."""
+state, the same translational state for every xi, and the log / series / dump readers
+(tools/hcs lammpslog, lammpsdump)."""
 import os
+import sys
 
 import numpy as np
 
-import _hcs_common as common
-from hcs import analysis, datafile, lammpslog, params
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import spherocyl_testlib as tl  # noqa: E402
+from hcs import analysis, datafile, lammpsdump, lammpslog, params  # noqa: E402
 
-a = common.args()
-c = common.Checks()
+a = tl.parse_args()
+c = tl.Checks()
 rng = np.random.default_rng(7)
 
 # segment distance: brute force over 400 x 400 samples of each segment
@@ -95,6 +98,37 @@ with open(ser, "w") as f:
     f.write("# Time-averaged data for fix series\n# TimeStep v_t v_Ttr c_modes[2]\n0 0 1 1\n10 0.1 0.5 2\n")
 sr = lammpslog.read_series(ser)
 c.check(list(sr["Ttr"]) == [1.0, 0.5] and list(sr["modes2"]) == [1.0, 2.0], "series columns")
+# dump reader: two snapshots, unsorted ids, box bounds; truncated and non-dump files refused
+dump = os.path.join(a.workdir, "dump.test")
+with open(dump, "w") as f:
+    f.write("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS pp pp pp\n"
+            "-1 1\n0 2\n0.5 3.5\nITEM: ATOMS id vx quatw\n3 0.3 1\n1 0.1 0.5\n2 0.2 -1\n"
+            "ITEM: TIMESTEP\n10\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n"
+            "-1 1\n0 2\n0.5 3.5\nITEM: ATOMS id vx quatw\n2 2.5 0\n1 1.5 0\n")
+snaps = lammpsdump.read_snapshots(dump)
+last = lammpsdump.read_last(dump)
+first = lammpsdump.read_first(dump, sort_by_id=False)
+c.check([s.step for s in snaps] == [0, 10] and len(snaps[0]) == 3 and len(last) == 2
+        and list(snaps[0]["id"]) == [1, 2, 3] and list(snaps[0]["vx"]) == [0.1, 0.2, 0.3]
+        and list(last.columns()["vx"]) == [1.5, 2.5] and list(first["id"]) == [3, 1, 2]
+        and list(last.box) == [2.0, 2.0, 3.0] and list(last.lo) == [-1.0, 0.0, 0.5],
+        "dump reader: snapshots, steps, columns sorted by id (or in file order), box")
+with open(dump + ".cut", "w") as f:
+    f.write(open(dump).read()[:-8])
+for bad, what in ((dump + ".cut", "truncated"), (log, "a log file")):
+    try:
+        lammpsdump.read_snapshots(bad)
+        refused = False
+    except ValueError as e:
+        refused = bad in str(e)
+    c.check(refused, f"dump reader refuses {what}, naming the file")
+screen = ["LAMMPS (4 Jul 2026)", "   Step   KinEng  v_x", "     0   1.5   2", "   100   1.25   3",
+          "Loop time of 0.5 on 2 procs for 100 steps with 8 atoms", ""]
+th = lammpslog.parse_thermo(screen)
+lt = lammpslog.loop_times("\n".join(screen))
+c.check(len(th) == 1 and list(th[0]["KinEng"]) == [1.5, 1.25]
+        and lt == [{"time": 0.5, "procs": 2, "steps": 100, "atoms": 8}],
+        "screen output: thermo block and loop time")
 # body-frame angular velocity: a rod along z spinning about x stays (w, 0, 0) in its frame
 q = datafile.axis_to_quat(np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0]]), np.array([0.0, 0.0]))
 cols = {"omegax": np.array([2.0, 0.0]), "omegay": np.array([0.0, 0.0]),

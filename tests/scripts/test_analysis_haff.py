@@ -1,17 +1,21 @@
 #!/usr/bin/python3
 # ctest-label: unit
 """HCS analysis on synthetic data with known answers: Haff fit, D_c fit, Delta(tau), the
-Luding two-temperature model, Enskog numbers of PHYSICS.md, restitution from gamma_n,
+Luding two-temperature model, Enskog numbers of doc/physics_reference.rst (Haff's law),
+restitution from gamma_n,
 kurtosis, breakdown flags."""
 import math
+import os
+import sys
 
 import numpy as np
 
-import _hcs_common as common
-from hcs import fits, kinetics, modes, params
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import spherocyl_testlib as tl  # noqa: E402
+from hcs import fits, kinetics, modes, params  # noqa: E402
 
-common.args()
-c = common.Checks()
+tl.parse_args()
+c = tl.Checks()
 rng = np.random.default_rng(2024)
 
 # Haff fit recovers t0 from an exact curve with 1 % multiplicative noise
@@ -58,16 +62,16 @@ tt, rr = kinetics.luding_solve(np.linspace(0, 400, 50), en, et=1.0, r_init=0.2)
 c.check(abs(rr[-1] / tt[-1] / r_star - 1) < 1e-3,
         f"rough spheres: R/T -> {rr[-1] / tt[-1]:.5f}, fixed point {r_star:.5f}")
 
-# Enskog numbers of PHYSICS.md for the paper's sphere gas
+# Enskog numbers of doc/physics_reference.rst (Haff's law) for the paper's sphere gas
 gas = params.Gas(32768, 1.0)
 g = kinetics.carnahan_starling_g(0.045)
 c.check(abs(g - 1.122294) < 1e-6, f"Carnahan-Starling g(0.045) = {g:.6f}")
 n = gas.n / gas.box**3
 w1 = kinetics.enskog_omega0(n, gas.sphere_diameter, 0.045, gas.mass * 1.0, gas.mass)
-c.check(abs(w1 / 24.79 - 1) < 1e-3, f"omega_0 = {w1:.4f} v_th (PHYSICS.md 24.79)")
+c.check(abs(w1 / 24.79 - 1) < 1e-3, f"omega_0 = {w1:.4f} v_th (reference 24.79)")
 for e_, ref in ((0.88, 1.0727), (0.90, 1.2737), (0.96, 3.0867)):
     t0e = kinetics.haff_t0_enskog(e_, w1)
-    c.check(abs(t0e / ref - 1) < 1e-3, f"t_0(e={e_}) = {t0e:.4f}/v_th (PHYSICS.md {ref})")
+    c.check(abs(t0e / ref - 1) < 1e-3, f"t_0(e={e_}) = {t0e:.4f}/v_th (reference {ref})")
 c.check(abs(kinetics.g_sph(n, gas.sphere_diameter, 0.045, gas.mass, gas.mass) / (2 * w1) - 1)
         < 1e-12, "paper Eq. 2: G_sph = 2 omega_0 with T = m <v_x^2>")
 c.check(abs(gas.dt - 4.487442e-6) < 1e-11 and abs(gas.t_c - 2.243721e-4) < 1e-9,

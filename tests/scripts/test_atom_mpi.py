@@ -5,8 +5,10 @@
 velocity, quaternion, radius, length, mass) is the same; write_data from 4 ranks reads back
 identically on 1 rank."""
 import os
+import sys
 
-from spherocyl_testlib import Checker, max_rel_diff, parse_args, read_dump, run_lammps
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import spherocyl_testlib as tl  # noqa: E402
 
 # The random start is made once on one rank (atom-style random variables depend on ranks).
 MAKE = """
@@ -67,25 +69,29 @@ run 0
 """
 
 
+def read(args, name):
+    return tl.lammpsdump.read_last(os.path.join(args.workdir, name)).columns()
+
+
 def main():
-    args = parse_args()
-    c = Checker()
+    args = tl.parse_args()
+    c = tl.Checks()
     dumps = {}
-    run_lammps(args, MAKE, nprocs=1, name="in.make")
+    tl.run_script(args, MAKE, "in.make")
     for n in (1, 2, 4):
-        out = run_lammps(args, SCRIPT.replace("${tag}", str(n)), nprocs=n, name=f"in.mpi{n}")
-        dumps[n] = read_dump(os.path.join(args.workdir, f"dump.{n}"))
+        out = tl.run_script(args, SCRIPT.replace("${tag}", str(n)), f"in.mpi{n}", nprocs=n).out
+        dumps[n] = read(args, f"dump.{n}")
         c.check(len(dumps[n]["id"]) == 300, f"{n} ranks keep all 300 atoms")
         disp = float(out.split("MAXDISP")[1].split()[0])
         c.check(disp > 0.5, f"{n} ranks: atoms moved up to {disp:.2f} box lengths (migration)")
     for n in (2, 4):
-        d = max_rel_diff(dumps[1], dumps[n])
+        d = tl.max_rel_diff(dumps[1], dumps[n])
         c.check(d < 1e-12, f"1 vs {n} ranks per-atom data agree (max rel diff {d:.2e})")
-    run_lammps(args, READBACK, nprocs=1, name="in.readback")
-    back = read_dump(os.path.join(args.workdir, "dump.readback"))
-    d = max_rel_diff(dumps[4], back)
+    tl.run_script(args, READBACK, "in.readback")
+    back = read(args, "dump.readback")
+    d = tl.max_rel_diff(dumps[4], back)
     c.check(d < 1e-14, f"write_data on 4 ranks -> read_data on 1 rank identical (max rel diff {d:.2e})")
-    c.finish()
+    c.exit()
 
 
 if __name__ == "__main__":

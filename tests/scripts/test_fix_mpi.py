@@ -11,13 +11,13 @@ C: 1000 steps on 2 ranks against 500 steps + write_restart, then read_restart in
    1e-8 (4 ranks).
 Exit 0 pass, 1 fail, 77 skip (no mpirun).
 """
-import argparse
 import os
-import shutil
-import subprocess
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import spherocyl_testlib as tl  # noqa: E402
 
 NSIDE = 6                 # 216 rods
 BOX = 0.40                # m, lattice spacing 6.7 cm > rod length 5.2 cm
@@ -74,34 +74,13 @@ def run(args, workdir, name, lines, np_):
     inp = os.path.join(workdir, f"in.{name}")
     with open(inp, "w") as f:
         f.write("\n".join(lines) + "\n")
-    cmd = [args.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(np_), args.lmp,
-           "-in", inp, "-log", os.path.join(workdir, f"log.{name}"), "-screen", "none", "-nocite"]
-    r = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=300)
-    if r.returncode != 0:
-        print(f"{name}: lmp failed ({r.returncode})\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}")
-        log = os.path.join(workdir, f"log.{name}")
-        if os.path.exists(log):
-            print(open(log).read()[-2000:])
-        raise RuntimeError(name)
+    tl.run_lmp(args.lmp, inp, workdir, log=os.path.join(workdir, f"log.{name}"), nprocs=np_,
+               mpirun=args.mpirun, always_mpirun=True, timeout=300)
 
 
 def read_dump(path):
-    """last snapshot: array sorted by id with the COLS columns, and the proc column"""
-    with open(path) as f:
-        lines = f.read().splitlines()
-    starts = [i for i, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP")]
-    first = []
-    snaps = []
-    for s in starts:
-        n = int(lines[s + 3])
-        rows = np.array([[float(x) for x in l.split()] for l in lines[s + 9:s + 9 + n]])
-        snaps.append(rows)
-    return snaps
-
-
-def pair_available(args):
-    r = subprocess.run([args.lmp, "-h"], capture_output=True, text=True)
-    return "spherocyl/hooke" in r.stdout
+    """every snapshot as an array sorted by id: the COLS columns, then proc"""
+    return [s.data for s in tl.lammpsdump.read_snapshots(path)]
 
 
 def max_diff(a, b):
@@ -112,23 +91,15 @@ def max_diff(a, b):
 
 
 def main():
-    p = argparse.ArgumentParser()
-    p.add_argument("--lmp", required=True)
-    p.add_argument("--mpirun", default="")
-    p.add_argument("--workdir", required=True)
-    args = p.parse_args()
-    args.lmp = os.path.abspath(args.lmp)
-    if not args.mpirun or not shutil.which(args.mpirun):
-        print("no mpirun: skip")
-        return 77
-    os.makedirs(args.workdir, exist_ok=True)
+    args = tl.parse_args()
+    tl.require_mpirun(args)
     wd = args.workdir
     data = os.path.join(wd, "gas.data")
     write_data(data, np.random.default_rng(20161))
     failures = []
 
     cases = [("rot", False)]
-    if pair_available(args):
+    if tl.has_style(args.lmp, "pair", "spherocyl/hooke"):
         cases.append(("pair", True))
     else:
         print("B skipped: pair_style spherocyl/hooke is not built")

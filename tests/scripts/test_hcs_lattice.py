@@ -5,31 +5,23 @@ with parallel axes start without overlaps, the elastic stage randomises the orie
 equilibrates T_tr and T_rot at m vth^2, and an elastic (e_n = 1) continuation conserves the
 kinetic energy."""
 import os
-import subprocess
 import sys
 
 import numpy as np
 
-import _hcs_common as common
-from hcs import analysis, lammpslog
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import spherocyl_testlib as tl  # noqa: E402
+from hcs import analysis, lammpslog  # noqa: E402
 
-a = common.args()
-for kind, name in (("pair", "spherocyl/hooke"), ("fix", "nve/fincham")):
-    if not common.has_style(a.lmp, kind, name):
-        print(f"SKIP: {kind} style {name} is not in {a.lmp}")
-        sys.exit(common.SKIP)
-inp = os.path.join(common.ROOT, "examples", "hcs", "in.hcs")
+a = tl.parse_args()
+tl.skip_unless_styles(a.lmp, ("pair", "spherocyl/hooke"), ("fix", "nve/fincham"))
+inp = os.path.join(tl.ROOT, "examples", "hcs", "in.hcs")
 log = os.path.join(a.workdir, "log.lattice")
 prefix = os.path.join(a.workdir, "lat")
-cmd = [a.lmp, "-in", inp, "-log", log, "-screen", "none"]
-for k, v in dict(start="lattice", n=8, xi=4, en=1.0, tcool=0.3, nsnap=2, ndump=0, modes=0,
-                 prefix=prefix, seed=99).items():
-    cmd += ["-var", k, str(v)]
-r = subprocess.run(cmd, cwd=a.workdir, capture_output=True, text=True)
-if r.returncode != 0:
-    print(open(log).read()[-3000:])
-    sys.exit(1)
-c = common.Checks()
+tl.run_lmp(a.lmp, inp, a.workdir, log=log,
+           variables=dict(start="lattice", n=8, xi=4, en=1.0, tcool=0.3, nsnap=2, ndump=0,
+                          modes=0, prefix=prefix, seed=99))
+c = tl.Checks()
 info = lammpslog.cooling_info(log)
 blocks = lammpslog.read_thermo(log)
 first = blocks[0]

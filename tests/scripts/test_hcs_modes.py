@@ -6,24 +6,20 @@ within ~25 collisions per particle; the same gas at e_n = 0.96 over ~25 collisio
 homogeneous. The vortex shows up as transverse-momentum energy at k_min = 2 pi/L far above its
 uncorrelated value and as a large fraction of the kinetic energy in that shear flow."""
 import os
-import subprocess
 import sys
 
-import _hcs_common as common
-from hcs import runner
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import spherocyl_testlib as tl  # noqa: E402
+from hcs import runner  # noqa: E402
 
-a = common.args()
-if not common.has_style(a.lmp, "pair", "granular"):
-    print("SKIP: LAMMPS was built without GRANULAR")
-    sys.exit(common.SKIP)
-probe = os.path.join(a.workdir, "in.probe")
-with open(probe, "w") as f:
-    f.write("region b block 0 1 0 1 0 1\ncreate_box 1 b\ncompute m all hcs/modes 8\n")
-out = subprocess.run([a.lmp, "-in", probe, "-log", "none"], capture_output=True, text=True).stdout
-if "requires FFTW3" in out:
-    print("SKIP: compute hcs/modes built without FFTW3")
-    sys.exit(common.SKIP)
-c = common.Checks()
+a = tl.parse_args()
+if not tl.has_style(a.lmp, "pair", "granular"):
+    tl.skip("LAMMPS was built without GRANULAR")
+out = tl.run_script(a, "region b block 0 1 0 1 0 1\ncreate_box 1 b\ncompute m all hcs/modes 8\n",
+                    "in.probe", check=False)
+if "requires FFTW3" in out.out:
+    tl.skip("compute hcs/modes built without FFTW3")
+c = tl.Checks()
 kw = dict(seed=3, vth=5.0, elastic=5.0, tstop=0, modes=16, eta=0.2, nsnap=1)
 clu = runner.run_case(runner.Case("granular-spheres", 4000, 1.0, 0.5, tcool=25.0, **kw), a.lmp,
                       a.workdir, force=True)

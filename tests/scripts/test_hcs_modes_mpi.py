@@ -3,12 +3,12 @@
 """compute hcs/modes gives the same vector and array on 1, 2 and 4 MPI ranks (the grid is
 reduced over ranks before the transform)."""
 import os
-import subprocess
 import sys
 
-import _hcs_common as common
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import spherocyl_testlib as tl  # noqa: E402
 
-a = common.args()
+a = tl.parse_args()
 script = """units lj
 atom_style atomic
 boundary p p p
@@ -28,26 +28,18 @@ run 0
 vals = {}
 for n in (1, 2, 4):
     out = os.path.join(a.workdir, f"arr.{n}")
-    inp = os.path.join(a.workdir, f"in.modes.{n}")
-    with open(inp, "w") as f:
-        f.write(script.format(out=out))
-    cmd = [a.lmp, "-in", inp, "-log", "none"]
-    if n > 1:
-        cmd = [a.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(n)] + cmd
-    r = subprocess.run(cmd, capture_output=True, text=True, cwd=a.workdir)
-    if "requires FFTW3" in r.stdout:
-        print("SKIP: compute hcs/modes built without FFTW3")
-        sys.exit(common.SKIP)
-    if r.returncode != 0:
-        print(r.stdout[-2000:], r.stderr[-2000:])
+    r = tl.run_script(a, script.format(out=out), f"in.modes.{n}", nprocs=n, check=False)
+    if "requires FFTW3" in r.out:
+        tl.skip("compute hcs/modes built without FFTW3")
+    if r.rc != 0:
+        print(r.out[-4000:])
         sys.exit(1)
-    lines = r.stdout.split("\n")
-    k = next(i for i, ln in enumerate(lines) if ln.split()[:1] == ["Step"])
-    vec = [float(x) for x in lines[k + 1].split()[1:]]
+    first_row = [float(col[0]) for col in tl.lammpslog.parse_thermo(r.out.splitlines())[0].values()]
+    vec = first_row[1:]
     arr = [float(x) for ln in open(out) if not ln.startswith("#") for x in ln.split()[1:]
            if len(ln.split()) > 2]
     vals[n] = (vec, arr)
-c = common.Checks()
+c = tl.Checks()
 v1, a1 = vals[1]
 print("1 rank:", v1)
 c.check(v1[1] > 50 and 0.06 < v1[3] < 0.09, "the shear wave is seen (V_perp >> 1, ~7.6 % of the energy)")

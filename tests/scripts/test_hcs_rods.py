@@ -6,18 +6,17 @@ short rods (xi = 1.25) keep T_tr/T_rot < 1, and it moves towards 1 as e_n -> 1
 tau = alpha* D_c G_sph t holds with |Delta(tau)| < 10 %, no breakdown is flagged, and they
 collide more efficiently than spheres of the same volume (Fig. 3 D_c > 1), and the velocity
 and tumbling angular velocity distributions stay Gaussian (kurtosis)."""
+import os
 import sys
 
-import _hcs_common as common
-from hcs import runner
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import spherocyl_testlib as tl  # noqa: E402
+from hcs import runner  # noqa: E402
 
-a = common.args()
-for kind, name in (("pair", "spherocyl/hooke"), ("fix", "nve/fincham"),
-                   ("compute", "erotate/spherocyl")):
-    if not common.has_style(a.lmp, kind, name):
-        print(f"SKIP: {kind} style {name} is not in {a.lmp}")
-        sys.exit(common.SKIP)
-c = common.Checks()
+a = tl.parse_args()
+tl.skip_unless_styles(a.lmp, ("pair", "spherocyl/hooke"), ("fix", "nve/fincham"),
+                      ("compute", "erotate/spherocyl"))
+c = tl.Checks()
 kw = dict(seed=5, vth=5.0, elastic=5.0, tstop=0.1, modes=16, nsnap=2)
 res = {}
 for xi, en in ((1.25, 0.88), (1.25, 0.96), (3.0, 0.88)):

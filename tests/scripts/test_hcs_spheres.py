@@ -5,17 +5,17 @@ spherocyl/hooke, fix nve/fincham) agrees with LAMMPS's granular spheres (atom_st
 pair_style granular hooke + coeff_restitution, fix nve/sphere) from the same start within 2 %,
 and both agree with Enskog's t0 = 6/((1 - e^2) omega_0) within 5 %.
 N = 1000, e_n = 0.88, 5 elastic collisions per particle, cooling to T_tr/T_tr(0) = 0.06."""
+import os
 import sys
 
-import _hcs_common as common
-from hcs import runner
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import spherocyl_testlib as tl  # noqa: E402
+from hcs import runner  # noqa: E402
 
-a = common.args()
-for kind, name in (("pair", "spherocyl/hooke"), ("fix", "nve/fincham"), ("pair", "granular")):
-    if not common.has_style(a.lmp, kind, name):
-        print(f"SKIP: {kind} style {name} is not in {a.lmp}")
-        sys.exit(common.SKIP)
-c = common.Checks()
+a = tl.parse_args()
+tl.skip_unless_styles(a.lmp, ("pair", "spherocyl/hooke"), ("fix", "nve/fincham"),
+                      ("pair", "granular"))
+c = tl.Checks()
 kw = dict(seed=21, vth=5.0, elastic=5.0, tstop=0.06, modes=0, nsnap=1)
 ours = runner.run_case(runner.Case("rods", 1000, 1.0, 0.88, **kw), a.lmp, a.workdir, force=True)
 gran = runner.run_case(runner.Case("granular-spheres", 1000, 1.0, 0.88, **kw), a.lmp, a.workdir,

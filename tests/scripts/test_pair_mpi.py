@@ -10,13 +10,13 @@ C: a sphere sliding on a long rod across subdomain boundaries (processors N 1 1)
    and N-rank trajectories agree.
 Exit 0 pass, 1 fail, 77 skip (no mpirun).
 """
-import argparse
-import math
 import os
-import subprocess
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import spherocyl_testlib as tl  # noqa: E402
 
 
 def quat_from_axis(a):
@@ -54,26 +54,12 @@ def run_lammps(args, workdir, name, script, nprocs):
     inp = os.path.join(workdir, "in.%s.%d" % (name, nprocs))
     with open(inp, "w") as f:
         f.write(script)
-    cmd = [args.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs),
-           args.lmp, "-in", inp, "-log", os.path.join(workdir, "log.%s.%d" % (name, nprocs)),
-           "-screen", "none", "-nocite"]
-    res = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=300)
-    if res.returncode != 0:
-        print("FAILED:", " ".join(cmd))
-        print(res.stdout[-3000:], res.stderr[-3000:])
-        log = os.path.join(workdir, "log.%s.%d" % (name, nprocs))
-        if os.path.exists(log):
-            with open(log) as lf:
-                print(lf.read()[-3000:])
-        sys.exit(1)
+    tl.run_lmp(args.lmp, inp, workdir, log=os.path.join(workdir, "log.%s.%d" % (name, nprocs)),
+               nprocs=nprocs, mpirun=args.mpirun, always_mpirun=True, timeout=300)
 
 
 def read_dump(path):
-    with open(path) as f:
-        lines = f.readlines()
-    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
-    data = np.array([[float(v) for v in l.split()] for l in lines[start:]])
-    return data[np.argsort(data[:, 0])]
+    return tl.lammpsdump.read_last(path).data
 
 
 def box_script(data, steps, dumpfile, newton="on"):
@@ -127,16 +113,8 @@ write_dump all custom {dumpfile} id x y z vx vy vz fx fy fz modify sort id forma
 
 
 def main():
-    p = argparse.ArgumentParser()
-    p.add_argument("--lmp", required=True)
-    p.add_argument("--mpirun", default="")
-    p.add_argument("--workdir", required=True)
-    args = p.parse_args()
-    if not args.mpirun or not os.path.exists(args.mpirun):
-        print("SKIP: no mpirun")
-        return 77
-    os.makedirs(args.workdir, exist_ok=True)
-    args.lmp = os.path.abspath(args.lmp)
+    args = tl.parse_args()
+    tl.require_mpirun(args)
     failures = []
 
     # --- A and B: a periodic box of rods with limited initial overlaps
