@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages SPHEROCYL builds, tests and analyses with (run as root).
 # Skips apt entirely when everything is already installed.
+#
+#   install_deps.sh [EXTRA_PACKAGE]...     e.g. debootstrap for CI stage 2
 set -euo pipefail
 
 packages=(build-essential cmake ninja-build ccache git xz-utils ca-certificates pkg-config
           libopenmpi-dev openmpi-bin libgtest-dev libfftw3-dev
-          python3-numpy python3-matplotlib)
+          python3-numpy python3-matplotlib "$@")
 
 missing=()
 for p in "${packages[@]}"; do
