@@ -4,4 +4,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh "$@"
+export PYTHONDONTWRITEBYTECODE=1      # no __pycache__ in tools/
 /usr/bin/python3 tools/run_main_job.py --lmp build/lmp --out out/main

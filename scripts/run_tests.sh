@@ -27,7 +27,8 @@ if [ "${SPHEROCYL_STAGE2:-1}" != 0 ]; then
 fi
 t2=$((SECONDS - start - t1))
 
-echo "run_tests.sh: stage 1 (host, LAMMPS 4Feb2025, build/): $stage1 ($((t1 / 60)) min $((t1 % 60)) s)"
+echo "run_tests.sh: stage 1 (host, LAMMPS 4Feb2025, build/):" \
+     "$stage1 ($((t1 / 60)) min $((t1 % 60)) s)"
 echo "run_tests.sh: stage 2 (sid root, LAMMPS 4Jul2026 + Kokkos 5.2.2 OpenMP, build-kokkos/):" \
      "$stage2 ($((t2 / 60)) min $((t2 % 60)) s)"
 [ "$stage1" = passed ] && [ "$stage2" != FAILED ]

@@ -23,7 +23,8 @@ fail() {
 }
 [ "$(id -u)" = 0 ] || fail "must run as root (debootstrap, chroot and mounts need it)"
 unshare --mount --propagation private true 2>/dev/null \
-  || fail "cannot create a private mount namespace (unshare --mount: needs CAP_SYS_ADMIN; in a container run it privileged)"
+  || fail "cannot create a private mount namespace (unshare --mount needs CAP_SYS_ADMIN;" \
+          "in a container, run it privileged)"
 
 cache=${SPHEROCYL_CACHE_DIR:-$HOME/.cache/spherocyl}
 root=$cache/sid-root

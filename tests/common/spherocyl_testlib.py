@@ -203,11 +203,12 @@ def max_rel_diff(a, b, floor=1e-300):
 # ---- Kokkos tests ----------------------------------------------------------------------------
 
 def kokkos_start(p, infile):
-    """Common start of a Kokkos test: adds --kk (override the -k/-sf/-pk arguments) to the
+    """Common start of a Kokkos test: adds --kk (replaces the -k/-sf arguments) to the
     parser p, parses, finds the Kokkos arguments and copies `infile` (from tests/kokkos) into
     the work directory. Returns (args, kokkos args); skips (or fails, see skip_kokkos) when lmp
     has no KOKKOS package."""
-    p.add_argument("--kk", default=None, help="override the -k/-sf/-pk arguments")
+    p.add_argument("--kk", default=None,
+                   help='replace the -k/-sf arguments (e.g. "-k on t 1 -sf kk")')
     a = parse_args(p)
     kk = a.kk.split() if a.kk else kokkos_args(a.lmp)
     if kk is None:
