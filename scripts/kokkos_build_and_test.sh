@@ -7,7 +7,8 @@
 #   kokkos_build_and_test.sh [CMAKE_ARG]...      e.g. -D PKG_KOKKOS=off, -D Kokkos_ROOT=DIR
 #
 # SPHEROCYL_REQUIRE_KOKKOS=1 (the default here) makes a kokkos test fail, not skip, when its
-# lmp has no KOKKOS package. SPHEROCYL_BUILD_DIR overrides build-kokkos.
+# lmp has no KOKKOS package. SPHEROCYL_BUILD_DIR overrides build-kokkos. SPHEROCYL_KEEP_GOING=1
+# compiles everything it can before failing (all compile errors at once, a full ccache).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${SPHEROCYL_BUILD_DIR:-build-kokkos}
@@ -19,5 +20,7 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 # Only the packages the styles and tests need: no BODY or ASPHERE (peers of the benchmarks).
 cmake -S . -B "$build" -G Ninja -D SPHEROCYL_LAMMPS_VERSION=20260704 \
       -D PKG_KOKKOS=on -D PKG_GRANULAR=on -D PKG_BODY=off -D PKG_ASPHERE=off "$@"
-cmake --build "$build" -j "$jobs"
+keep_going=()
+[ "${SPHEROCYL_KEEP_GOING:-0}" = 1 ] && keep_going=(-- -k 0)     # Ninja
+cmake --build "$build" -j "$jobs" "${keep_going[@]}"
 ctest --test-dir "$build" --output-on-failure -j "${SPHEROCYL_TEST_JOBS:-2}"

@@ -10,7 +10,7 @@
 # Environment: SPHEROCYL_CACHE_DIR (default ~/.cache/spherocyl: LAMMPS tarball and tree,
 # sid-root/, ccache-sid/), SPHEROCYL_JOBS, SPHEROCYL_TEST_JOBS, SPHEROCYL_REQUIRE_KOKKOS
 # (default 1: kokkos tests fail when their lmp has no Kokkos), SPHEROCYL_BUILD_DIR (default
-# build-kokkos, relative to the checkout).
+# build-kokkos, relative to the checkout), SPHEROCYL_KEEP_GOING (1: compile all that compiles).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$PWD
@@ -40,4 +40,5 @@ bash scripts/sid_chroot.sh "$root" -b "$repo" -b "$lammps" -b "$ccache_dir" -- \
       SPHEROCYL_JOBS="${SPHEROCYL_JOBS:-$(nproc)}" SPHEROCYL_TEST_JOBS="${SPHEROCYL_TEST_JOBS:-2}" \
       SPHEROCYL_REQUIRE_KOKKOS="${SPHEROCYL_REQUIRE_KOKKOS:-1}" \
       SPHEROCYL_BUILD_DIR="${SPHEROCYL_BUILD_DIR:-build-kokkos}" \
+      SPHEROCYL_KEEP_GOING="${SPHEROCYL_KEEP_GOING:-0}" \
   bash "$repo/scripts/kokkos_build_and_test.sh" -D SPHEROCYL_CACHE_DIR="$cache" "$@"

@@ -33,6 +33,9 @@ while [ $# -gt 0 ] && [ "$1" != -- ]; do
         case "$d/" in
           // | "$root"/*) echo "sid_chroot.sh: will not bind '$d' (/ or inside the root)" >&2; exit 1 ;;
         esac
+        case "$root/" in
+          "$d"/*) echo "sid_chroot.sh: will not bind '$d' (it contains the root)" >&2; exit 1 ;;
+        esac
         binds+=("$d")
         shift 2 ;;
     *)  echo "$usage" >&2; exit 2 ;;
