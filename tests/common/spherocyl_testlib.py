@@ -38,11 +38,15 @@ def parser(description=None):
     return p
 
 
-def parse_args(p=None):
-    """Parses the options: lmp made absolute (runs happen in the work directory), mpirun None
-    unless it is an executable, the work directory created."""
+def parse_args(p=None, need_lmp=True):
+    """Parses the options: lmp made absolute (runs happen in the work directory) and, with
+    need_lmp, checked to be an executable; mpirun None unless it is an executable; the work
+    directory created."""
     a = (p or parser()).parse_args()
     a.lmp = os.path.abspath(a.lmp)
+    if need_lmp and not (os.path.isfile(a.lmp) and os.access(a.lmp, os.X_OK)):
+        sys.exit(f"error: --lmp {a.lmp} is not an executable LAMMPS (build it first: "
+                 "bash scripts/build.sh)")
     a.mpirun = shutil.which(a.mpirun) if a.mpirun else None
     if a.workdir is None:
         name = os.path.splitext(os.path.basename(sys.argv[0]))[0]

@@ -14,7 +14,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import spherocyl_testlib as tl  # noqa: E402
 from hcs import analysis, datafile, lammpsdump, lammpslog, params  # noqa: E402
 
-a = tl.parse_args()
+a = tl.parse_args(need_lmp=False)
 c = tl.Checks()
 rng = np.random.default_rng(7)
 
