@@ -10,9 +10,25 @@ set(LAMMPS_STYLES_DIR ${CMAKE_BINARY_DIR}/lammps/styles)
 file(GLOB SPHEROCYL_SOURCES CONFIGURE_DEPENDS ${SPHEROCYL_SRC_DIR}/[^.]*.cpp)
 RegisterStyles(${SPHEROCYL_SRC_DIR})
 target_sources(lammps PRIVATE ${SPHEROCYL_SOURCES})
+# Our kernels never read errno: without it sqrt vectorises (the Fincham loops). No FMA
+# contraction: the vectorised clones (AVX2, AVX-512) then give the scalar code's results bit
+# for bit, which the integrator's continuation check between runs relies on.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(${SPHEROCYL_SOURCES} TARGET_DIRECTORY lammps
+                              PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
+endif()
 target_include_directories(lammps PUBLIC $<BUILD_INTERFACE:${SPHEROCYL_SRC_DIR}>)
 
 if(PKG_KOKKOS)
+  # which KOKKOS package API this LAMMPS has (kokkos/spherocyl_kokkos_compat.h): 2 if its
+  # AtomVecKokkos packs the standard fields itself and calls *_bonus_kokkos hooks (2026 on)
+  file(READ ${LAMMPS_SOURCE_DIR}/src/KOKKOS/atom_vec_kokkos.h _spherocyl_avk)
+  if(_spherocyl_avk MATCHES "pack_comm_bonus_kokkos")
+    set(SPHEROCYL_KOKKOS_API 2)
+  else()
+    set(SPHEROCYL_KOKKOS_API 1)
+  endif()
+  message(STATUS "SPHEROCYL /kk styles: KOKKOS package API ${SPHEROCYL_KOKKOS_API}")
   set_property(GLOBAL PROPERTY SPHEROCYL_KOKKOS_SOURCES "")
   RegisterStylesExt(${SPHEROCYL_KOKKOS_DIR} kokkos SPHEROCYL_KOKKOS_SOURCES)
   get_property(_kk_sources GLOBAL PROPERTY SPHEROCYL_KOKKOS_SOURCES)
@@ -21,7 +37,8 @@ if(PKG_KOKKOS)
   list(REMOVE_DUPLICATES _kk_sources)
   target_sources(lammps PRIVATE ${_kk_sources})
   target_include_directories(lammps PUBLIC $<BUILD_INTERFACE:${SPHEROCYL_KOKKOS_DIR}>)
-  target_compile_definitions(lammps PUBLIC $<BUILD_INTERFACE:SPHEROCYL_KOKKOS>)
+  target_compile_definitions(lammps PUBLIC $<BUILD_INTERFACE:SPHEROCYL_KOKKOS>
+                             $<BUILD_INTERFACE:SPHEROCYL_KOKKOS_API=${SPHEROCYL_KOKKOS_API}>)
 endif()
 
 GenerateStyleHeaders(${LAMMPS_STYLES_DIR})

@@ -8,7 +8,8 @@
 #ifndef LMP_SPHEROCYL_INLINE_H
 #define LMP_SPHEROCYL_INLINE_H
 
-#if defined(SPHEROCYL_KOKKOS) || defined(LMP_KOKKOS)
+// (code that sees LMP_KOKKOS but not the Kokkos headers, e.g. the tests, gets plain inline)
+#if (defined(SPHEROCYL_KOKKOS) || defined(LMP_KOKKOS)) && __has_include(<Kokkos_Macros.hpp>)
 #include <Kokkos_Macros.hpp>
 #define SPHEROCYL_INLINE KOKKOS_INLINE_FUNCTION
 #else

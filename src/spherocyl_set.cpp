@@ -10,15 +10,15 @@
 #include "domain.h"
 #include "error.h"
 #include "group.h"
-#include "math_const.h"
 #include "random_park.h"
+#include "spherocyl_inertia.h"
+#include "spherocyl_orient.h"
 
 #include <cmath>
 #include <cstring>
 #include <memory>
 
 using namespace LAMMPS_NS;
-using MathConst::MY_2PI;
 
 /* ---------------------------------------------------------------------- */
 
@@ -34,7 +34,7 @@ void SpherocylSet::command(int narg, char **arg)
   if (igroup < 0) error->all(FLERR, "spherocyl/set: could not find group ID {}", arg[0]);
   const int groupbit = group->bitmask[igroup];
 
-  double diameter = -1.0, len = -1.0, rho = -1.0;
+  double diameter = -1.0, len = -1.0, rho = -1.0, mass = -1.0;
   enum { KEEP, GIVEN, RANDOM, AXIS } orient = KEEP;
   double qgiven[4] = {1.0, 0.0, 0.0, 0.0};
   int seed = 0;
@@ -55,6 +55,11 @@ void SpherocylSet::command(int narg, char **arg)
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "spherocyl/set density", error);
       rho = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(rho > 0.0)) error->all(FLERR, "spherocyl/set density {} must be > 0", rho);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "mass") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "spherocyl/set mass", error);
+      mass = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(mass > 0.0)) error->all(FLERR, "spherocyl/set mass {} must be > 0", mass);
       iarg += 2;
     } else if (strcmp(arg[iarg], "quat") == 0) {
       if (iarg + 5 > narg) utils::missing_cmd_args(FLERR, "spherocyl/set quat", error);
@@ -80,13 +85,7 @@ void SpherocylSet::command(int narg, char **arg)
       if (!(na > 0.0) || !std::isfinite(na))
         error->all(FLERR, "spherocyl/set axis must be non-zero with a finite norm (norm = {})", na);
       for (double &ak : a) ak /= na;
-      // q = (1 + z.a, z x a) normalised; z x a = (-a_y, a_x, 0)
-      double q[4] = {1.0 + a[2], -a[1], a[0], 0.0};
-      double nq = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
-      if (nq < 1.0e-12) {    // a = -z: half turn about x
-        q[0] = 0.0; q[1] = 1.0; q[2] = 0.0; nq = 1.0;
-      }
-      for (int k = 0; k < 4; k++) qgiven[k] = q[k] / nq;
+      SpherocylKernel::axis_to_quat(a, qgiven);
       orient = AXIS;
       iarg += 4;
     } else if (strcmp(arg[iarg], "quat/random") == 0) {
@@ -100,6 +99,10 @@ void SpherocylSet::command(int narg, char **arg)
     }
   }
 
+  if (rho > 0.0 && mass > 0.0)
+    error->all(FLERR, "spherocyl/set: give density or mass, not both");
+  const bool reshape = diameter > 0.0 || len >= 0.0 || rho > 0.0 || mass > 0.0;
+
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   double **x = atom->x;
@@ -110,24 +113,25 @@ void SpherocylSet::command(int narg, char **arg)
   bigint nlocal_set = 0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double d_i = diameter > 0.0 ? diameter : 2.0 * atom->radius[i];
-    const double l_i = len >= 0.0 ? len : avec->length[i];
-    const double rho_i = rho > 0.0 ? rho : avec->density(i);
-    avec->set_shape(i, d_i, l_i, rho_i);
+    if (reshape) {
+      const double d_i = diameter > 0.0 ? diameter : 2.0 * atom->radius[i];
+      const double l_i = len >= 0.0 ? len : avec->length[i];
+      // a given mass sets the density; else the density stays (or is given)
+      const double rho_i = mass > 0.0 ? mass / SpherocylKernel::volume(0.5 * d_i, l_i)
+                                      : (rho > 0.0 ? rho : avec->density(i));
+      avec->set_shape(i, d_i, l_i, rho_i);
+      if (mass > 0.0) atom->rmass[i] = mass;
+    }
 
     if (orient == GIVEN || orient == AXIS) {
       for (int k = 0; k < 4; k++) quat[i][k] = qgiven[k];
     } else if (orient == RANDOM) {
       // uniform on the unit 3-sphere, seeded by position so the result is independent of ranks
       random->reset(seed, x[i]);
-      const double s = random->uniform();
-      const double t1 = std::sqrt(1.0 - s), t2 = std::sqrt(s);
-      const double theta1 = MY_2PI * random->uniform();
-      const double theta2 = MY_2PI * random->uniform();
-      quat[i][0] = std::cos(theta2) * t2;
-      quat[i][1] = std::sin(theta1) * t1;
-      quat[i][2] = std::cos(theta1) * t1;
-      quat[i][3] = std::sin(theta2) * t2;
+      const double u1 = random->uniform();
+      const double u2 = random->uniform();
+      const double u3 = random->uniform();
+      SpherocylKernel::uniform_quat(u1, u2, u3, quat[i]);
     }
     nlocal_set++;
   }

@@ -64,7 +64,7 @@ endforeach()
 # (CMAKE_DISABLE_FIND_PACKAGE_Kokkos hides a Kokkos installed in a system prefix).
 if(NOT PKG_KOKKOS)
   add_test(NAME input.configure_kokkos_missing
-           COMMAND ${CMAKE_COMMAND} -S ${SPHEROCYL_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/kokkos_missing
+           COMMAND ${CMAKE_COMMAND} --fresh -S ${SPHEROCYL_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/kokkos_missing
                    -G ${CMAKE_GENERATOR} -D PKG_KOKKOS=on -D LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR}
                    -D Kokkos_ROOT=${CMAKE_CURRENT_BINARY_DIR}/no-such-kokkos
                    -D CMAKE_DISABLE_FIND_PACKAGE_Kokkos=ON)

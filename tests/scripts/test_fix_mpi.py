@@ -78,7 +78,7 @@ def run(args, workdir, name, lines, np_):
                mpirun=args.mpirun, always_mpirun=True, timeout=300)
 
 
-def read_dump(path):
+def snapshots(path):
     """every snapshot as an array sorted by id: the COLS columns, then proc"""
     return [s.data for s in tl.lammpsdump.read_snapshots(path)]
 
@@ -110,7 +110,7 @@ def main():
         for nproc in (1, 2, 4):
             name = f"{tag}.np{nproc}"
             run(args, wd, name, header(data, pair) + body(1000, f"dump.{name}"), nproc)
-            snaps = read_dump(os.path.join(wd, f"dump.{name}"))
+            snaps = snapshots(os.path.join(wd, f"dump.{name}"))
             start, end = snaps[0], snaps[-1]
             if nproc == 4:
                 moved = int(np.sum(start[:, 14] != end[:, 14]))
@@ -142,13 +142,13 @@ def main():
     restart = os.path.join(wd, "half.restart")
     run(args, wd, "half", header(data, pair) + body(500, "dump.half")
         + [f"write_restart {restart}"], 2)
-    full = read_dump(os.path.join(wd, "dump.full"))[-1]
+    full = snapshots(os.path.join(wd, "dump.full"))[-1]
     for nproc, tol in ((2, 1e-12), (4, 1e-8)):
         name = f"cont.np{nproc}"
         lines = [f"read_restart {restart}", "comm_modify vel yes"] + pair_lines(pair)
         lines += body(500, f"dump.{name}")
         run(args, wd, name, lines, nproc)
-        cont = read_dump(os.path.join(wd, f"dump.{name}"))[-1]
+        cont = snapshots(os.path.join(wd, f"dump.{name}"))[-1]
         d = max_diff(full, cont)
         print(f"restart ({tag}): 1000 steps vs 500 + restart + 500 on {nproc} ranks: {d:.3e}")
         if not d <= tol:

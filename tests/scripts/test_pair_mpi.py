@@ -58,10 +58,6 @@ def run_lammps(args, workdir, name, script, nprocs):
                nprocs=nprocs, mpirun=args.mpirun, always_mpirun=True, timeout=300)
 
 
-def read_dump(path):
-    return tl.lammpsdump.read_last(path).data
-
-
 def box_script(data, steps, dumpfile, newton="on"):
     return f"""units si
 newton {newton}
@@ -147,7 +143,7 @@ def main():
             dump = os.path.join(args.workdir, "box%s.%s.dump" % (label, key))
             run_lammps(args, args.workdir, "box" + label + newton,
                        box_script(box, steps, dump, newton), npr)
-            dumps[key] = read_dump(dump)
+            dumps[key] = tl.lammpsdump.read_last(dump).data
             with open(os.path.join(args.workdir, "log.box%s%s.%d" % (label, newton, npr))) as f:
                 pes[key] = float([l for l in f if l.startswith("PE ")][-1].split()[1])
         ref = dumps["1on"]
@@ -186,7 +182,7 @@ def main():
         dump = os.path.join(args.workdir, "slide.%d.dump" % npr)
         procs = "processors %d 1 1" % npr
         run_lammps(args, args.workdir, "slide", slide_script(sdata, dump, procs), npr)
-        res[npr] = read_dump(dump)
+        res[npr] = tl.lammpsdump.read_last(dump).data
     with open(os.path.join(args.workdir, "slide.1.dump.track")) as f:
         xs = [float(l.split()[1]) for l in f if l.startswith("XB")]
     crossed = min(xs) < 0.0 < max(xs)
