@@ -4,7 +4,8 @@
 styles on 1 rank: the dense rod packing of test_kokkos_vs_cpu.py after 200 steps, frictionless
 (half and full lists) and with friction; per atom, positions relative to the box, v, omega and
 quaternions relative to each atom's own magnitude. Rods migrate and their contacts (and the
-friction history) cross the subdomain boundary during the run."""
+friction history) cross the subdomain boundary during the run. Both runs read the same start,
+written on 1 rank (the random start itself depends on the number of ranks)."""
 import os
 import sys
 
@@ -23,10 +24,12 @@ def main():
     if not a.kk:      # one thread per rank on host backends
         kk = tl.kokkos_args(a.lmp, threads=1)
 
+    tl.run_lmp(a.lmp, 'in.kk_dense', a.workdir, log='log.start', echo='none',
+               variables={'n': a.n, 'start': 'start_rods'}, timeout=1800)
     ok = True
     for case, extra in (('frictionless', {'kt': 0.0, 'mu': 0.0}),
                         ('friction', {'kt': 8.0e5, 'mu': 0.5})):
-        base = {'n': a.n, 'steps': a.steps, **extra}
+        base = {'data': 'start_rods', 'steps': a.steps, **extra}
         tl.run_lmp(a.lmp, 'in.kk_dense', a.workdir, log=f'log.cpu.{case}', echo='none',
                    variables={**base, 'out': f'dump.cpu.{case}'}, timeout=1800)
         c = tl.lammpsdump.read_last(os.path.join(a.workdir, f'dump.cpu.{case}'))

@@ -76,26 +76,47 @@ TEST(Guards, BaseStyleStripsAcceleratorSuffixes)
   EXPECT_EQ(base_style("nve/fincham/kk"), "nve/fincham");
 }
 
+struct GuardCase {
+  std::string line, name, alternative;
+};
+
+void expect_guarded(const std::vector<GuardCase> &cases)
+{
+  for (const auto &c : cases) {
+    const std::string err = err_with(c.line);
+    EXPECT_HAS(err, c.name + " ");
+    EXPECT_HAS(err, "would treat the rods of");
+    EXPECT_HAS(err, c.alternative);
+  }
+}
+
+// the ASPHERE styles exist only in builds with that package (CI stage 2 has none)
+TEST(Guards, AsphereStylesOnRodsStop)
+{
+  Lammps probe;
+  if (probe.lmp()->modify->fix_map->count("nve/asphere") == 0)
+    GTEST_SKIP() << "needs the LAMMPS ASPHERE package (not in this build)";
+  expect_guarded({
+      {"fix a rods nve/asphere", "Fix nve/asphere", "use fix nve/fincham"},
+      {"fix a rods nvt/asphere temp 1 1 1", "Fix nvt/asphere", "use fix nve/fincham"},
+      {"fix a rods nve/asphere/noforce", "Fix nve/asphere/noforce", "use fix nve/fincham"},
+      {"compute a all erotate/asphere", "Compute erotate/asphere", "use compute erotate/spherocyl"},
+      {"compute a all temp/asphere", "Compute temp/asphere", "use compute temp/spherocyl"},
+  });
+}
+
 TEST(Guards, SphereStylesOnRodsStop)
 {
-  struct Case {
-    std::string line, name, alternative;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<GuardCase> cases = {
       {"fix a all nve/sphere", "Fix nve/sphere (ID a)", "use fix nve/fincham"},
       {"fix a rods nvt/sphere temp 1 1 1", "Fix nvt/sphere (ID a)", "use fix nve/fincham"},
       {"fix a rods npt/sphere temp 1 1 1 x 0 0 1", "Fix npt/sphere", "use fix nve/fincham"},
       {"fix a rods nph/sphere x 0 0 1", "Fix nph/sphere", "use fix nve/fincham"},
-      {"fix a rods nve/asphere", "Fix nve/asphere", "use fix nve/fincham"},
-      {"fix a rods nvt/asphere temp 1 1 1", "Fix nvt/asphere", "use fix nve/fincham"},
-      {"fix a rods nve/asphere/noforce", "Fix nve/asphere/noforce", "use fix nve/fincham"},
       {"compute a all erotate/sphere", "Compute erotate/sphere (ID a)",
        "use compute erotate/spherocyl"},
       {"compute a rods erotate/sphere/atom", "Compute erotate/sphere/atom",
        "use compute erotate/spherocyl"},
       {"compute a all temp/sphere", "Compute temp/sphere", "use compute temp/spherocyl"},
-      {"compute a all erotate/asphere", "Compute erotate/asphere", "use compute erotate/spherocyl"},
-      {"compute a all temp/asphere", "Compute temp/asphere", "use compute temp/spherocyl"},
       {"compute a all contact/atom", "Compute contact/atom", "use compute contacts/spherocyl"},
       {"compute a all fabric radius contact", "Compute fabric", "use compute contacts/spherocyl"},
       {"fix a all wall/gran hooke 1e5 0 1 0 0.5 0 zplane 0 NULL", "Fix wall/gran (ID a)",
@@ -105,12 +126,7 @@ TEST(Guards, SphereStylesOnRodsStop)
       {"fix a all wall/region b lj93 1 1 1", "Fix wall/region", "use fix wall/spherocyl"},
       {"fix a all wall/reflect zlo EDGE", "Fix wall/reflect", "use fix wall/spherocyl"},
   };
-  for (const auto &c : cases) {
-    const std::string err = err_with(c.line);
-    EXPECT_HAS(err, c.name + " ");
-    EXPECT_HAS(err, "would treat the rods of");
-    EXPECT_HAS(err, c.alternative);
-  }
+  expect_guarded(cases);
   // the reason is named
   EXPECT_HAS(err_with("fix a all nve/sphere"), "never turns the quaternion");
   EXPECT_HAS(err_with("fix a all wall/reflect zlo EDGE"), "rod ends pass through the wall");
