@@ -7,8 +7,10 @@ spherocyl/shape give the same rods on 1 and 2 ranks; spherocyl/create time grows
 with N (binning), not as N^2."""
 import os
 import re
+import sys
 
-from spherocyl_testlib import Checker, max_rel_diff, parse_args, read_dump, run_lammps
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import spherocyl_testlib as tl  # noqa: E402
 
 # atoms already there: a data file written once on one rank
 MAKE = """
@@ -93,31 +95,32 @@ spherocyl/create ${nrods} type 1 region NULL seed 7 diameter 0.01 length 0.03 de
 """
 
 
-def thermo_row(out, key="Step"):
-    lines = out.splitlines()
-    for k, line in enumerate(lines):
-        if line.split()[:1] == [key]:
-            return [float(w) for w in lines[k + 1].split()]
-    raise RuntimeError("no thermo output")
+def thermo_row(out):
+    """The first thermo row of a run's screen output."""
+    blocks = tl.lammpslog.parse_thermo(out.splitlines())
+    if not blocks:
+        raise RuntimeError("no thermo output")
+    return [float(col[0]) for col in blocks[0].values()]
 
 
 def create_time(args, nrods, box, reps=3):
     best = None
     for r in range(reps):
-        out = run_lammps(args, SCALING, name="in.scaling", variables={"nrods": nrods, "box": box})
+        out = tl.run_script(args, SCALING, "in.scaling",
+                            variables={"nrods": nrods, "box": box}).out
         t = float(re.search(r"spherocyl/create CPU = ([0-9.]+) seconds", out).group(1))
         best = t if best is None else min(best, t)
     return best
 
 
 def main():
-    args = parse_args()
-    c = Checker()
-    run_lammps(args, MAKE, name="in.make")
+    args = tl.parse_args()
+    c = tl.Checks()
+    tl.run_script(args, MAKE, "in.make")
 
     text, rows = {}, {}
     for n in (1, 2, 4):
-        out = run_lammps(args, CREATE.replace("${n}", str(n)), nprocs=n, name=f"in.create{n}")
+        out = tl.run_script(args, CREATE.replace("${n}", str(n)), f"in.create{n}", nprocs=n).out
         with open(os.path.join(args.workdir, f"dump.create.{n}")) as f:
             text[n] = f.read()
         rows[n] = thermo_row(out)
@@ -132,7 +135,7 @@ def main():
 
     placed = {}
     for n in (1, 2):
-        out = run_lammps(args, DENSE, nprocs=n, name=f"in.dense{n}", expect_fail=True)
+        out = tl.run_script(args, DENSE, f"in.dense{n}", nprocs=n, check=False).out
         m = re.search(r"placed only ([0-9]+) of 2000 rods", out)
         placed[n] = int(m.group(1)) if m else None
     c.check(placed[1] is not None and placed[1] == placed[2],
@@ -141,18 +144,18 @@ def main():
 
     pour = {}
     for n in (1, 2):
-        out = run_lammps(args, POUR.replace("${n}", str(n)), nprocs=n, name=f"in.pour{n}")
-        pour[n] = read_dump(os.path.join(args.workdir, f"dump.pour.{n}"))
+        tl.run_script(args, POUR.replace("${n}", str(n)), f"in.pour{n}", nprocs=n)
+        pour[n] = tl.lammpsdump.read_last(os.path.join(args.workdir, f"dump.pour.{n}")).columns()
         new = pour[n]["id"] > 226
         c.check(int(new.sum()) == 60 and all(pour[n]["c_q[5]"][new] == 0.035),
                 f"fix pour + spherocyl/shape on {n} ranks: 60 rods of length 0.035")
     same = {k: pour[2][k] for k in ("c_q[1]", "c_q[2]", "c_q[3]", "c_q[4]", "c_q[5]", "radius",
                                     "mass")}
     ref = {k: pour[1][k] for k in same}
-    d = max_rel_diff(ref, same, floor=1e-300)
+    d = tl.max_rel_diff(ref, same, floor=1e-300)
     c.check(d == 0.0, f"poured rods: shape, mass, orientation on 2 ranks identical to 1 rank "
                       f"(max rel diff {d:.1e})")
-    dx = max_rel_diff({k: pour[1][k] for k in ("x", "y", "z")},
+    dx = tl.max_rel_diff({k: pour[1][k] for k in ("x", "y", "z")},
                       {k: pour[2][k] for k in ("x", "y", "z")})
     c.check(dx < 1e-10, f"poured rods: positions on 2 ranks agree with 1 rank ({dx:.1e})")
 
@@ -162,7 +165,7 @@ def main():
     c.check(t8 < 25.0 * max(t1, 0.01),
             f"spherocyl/create: 2500 rods {t1:.3f} s, 20000 rods {t8:.3f} s (ratio "
             f"{t8 / max(t1, 1e-9):.1f}; linear 8, quadratic 64)")
-    c.finish()
+    c.exit()
 
 
 if __name__ == "__main__":

@@ -9,13 +9,11 @@ import sys
 
 import numpy as np
 
-from spherocyl_testlib import Checker, parse_args, read_dump, run_lammps
-
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import spherocyl_testlib as tl  # noqa: E402
 from hcs.datafile import quat_to_axis, segment_distance  # noqa: E402
 
-EXAMPLE = os.path.join(ROOT, "examples", "dem", "in.settle")
+EXAMPLE = os.path.join(tl.ROOT, "examples", "dem", "in.settle")
 
 DUMP = """
 compute q all property/atom quatw quati quatj quatk length
@@ -27,23 +25,16 @@ run 0 post no
 
 def thermo(out):
     lines = out.splitlines()
-    start = next(k for k, l in enumerate(lines) if l.split()[:1] == ["Step"])
-    cols = lines[start].split()
-    rows = []
-    for l in lines[start + 1:]:
-        w = l.split()
-        if not w or not w[0].isdigit():
-            break
-        rows.append([float(x) for x in w])
-    return cols, np.array(rows)
+    block = tl.lammpslog.parse_thermo(lines)[0]
+    return list(block), np.stack(list(block.values()), axis=1)
 
 
 def main():
-    args = parse_args()
-    c = Checker()
+    args = tl.parse_args()
+    c = tl.Checks()
     with open(EXAMPLE) as f:
         script = f.read()
-    out = run_lammps(args, script + DUMP, name="in.settle")
+    out = tl.run_script(args, script + DUMP, "in.settle").out
     cols, t = thermo(out)
     ke = t[:, cols.index("KinEng")]
     c.check(bool(np.all(np.isfinite(t))), "thermo output finite")
@@ -54,7 +45,7 @@ def main():
     qzz = float(out.split("Q_zz")[1].split()[0])
     c.check(qzz < -0.15, f"rods lie mostly flat: Q_zz = {qzz:.3f} (all flat: -0.5)")
 
-    d = read_dump(os.path.join(args.workdir, "dump.settle"))
+    d = tl.lammpsdump.read_last(os.path.join(args.workdir, "dump.settle")).columns()
     x = np.stack([d["x"], d["y"], d["z"]], axis=1)
     a = quat_to_axis(np.stack([d["c_q[1]"], d["c_q[2]"], d["c_q[3]"], d["c_q[4]"]], axis=1))
     seg = d["c_q[5]"][:, None] * a          # axis segment, from x - seg/2 to x + seg/2
@@ -74,7 +65,7 @@ def main():
         worst = min(worst, float(gap.min()))
     # rods still move (KE ~1 % of the peak): impacts at v ~ 0.3 m/s give v sqrt(m/k_n) ~ 1e-4 m
     c.check(worst > -0.05 * 0.004, f"deepest overlap after settling {-worst:.2e} m (< 5 % of r)")
-    c.finish()
+    c.exit()
 
 
 if __name__ == "__main__":
