@@ -47,7 +47,7 @@ CASES = {
 }
 MPI_STEPS = 0.3   # 2-rank runs are shorter: they are slow whenever the 2 cores are shared
 REFS = ("granular", "hookehist")
-SPHERES = ("rod1", "rod1p", "granular", "hookehist")    # l = 0: Haff's law applies
+SPHERES = ("rod1", "granular", "hookehist")    # l = 0: Haff's law applies
 FAST = [c for c in CASES if c != "body3"]
 
 # Steps per run: each run lasts about a second or more at full speed on one core.
@@ -56,35 +56,17 @@ STEPS = {4096: {"fast": 10000, "body": 1000},
          262144: {"fast": 200, "body": 20}}
 
 
-PATCHED = {}     # case -> binary, for the rods built with bench/patches (--lmp-patched)
-
-
-def add_patched_cases(lmp):
-    """Rods again, with a second binary (bench/build_patched.sh): cases rod1p ... rod4p."""
-    for c in ("rod1", "rod2", "rod3", "rod4"):
-        label, infile, style, xi, extra = CASES[c]
-        CASES[c + "p"] = (label + " + patches", infile, style, xi, extra)
-        PATCHED[c + "p"] = lmp
-    order = ["rod1", "rod2", "rod3", "rod4", "rod1p", "rod2p", "rod3p", "rod4p"]
-    for c in list(CASES):
-        if c not in order:
-            order.append(c)
-    items = {c: CASES[c] for c in order}
-    CASES.clear()
-    CASES.update(items)
-
-
 def groups(args):
     """(title, N, ranks, cases) groups; runs inside a group are interleaved."""
     g = [("N=4096, 1 rank", 4096, 1, list(CASES)),
          ("N=32768, 1 rank", 32768, 1, list(CASES))]
     if not args.no_mpi:
-        mpi = [c for c in ("rod1", "rod3", "rod1p", "rod3p", "granular", "body3") if c in CASES]
+        mpi = [c for c in ("rod1", "rod3", "granular", "body3") if c in CASES]
         # 1 and 2 ranks interleaved in one group, so both see the same machine
         g.append(("N=4096, 1 and 2 ranks", 4096, (1, 2), mpi))
         g.append(("N=32768, 1 and 2 ranks", 32768, (1, 2), mpi))
     if not args.no_large:
-        big = ["rod1", "rod3", "rod1p", "rod3p", "granular", "body3"]
+        big = ["rod1", "rod3", "granular", "body3"]
         g.append(("N=262144, 1 rank", 262144, 1, [c for c in big if c in CASES]))
     if args.only:
         keep = set(args.only.split(","))
@@ -106,7 +88,7 @@ def command(args, case, n, ranks, steps, data, log):
     var = {"data": data, "steps": steps, "dt": repr(gas.DT), "skin": args.skin,
            "thermo": max(steps // 5, 1), "kn": gas.KN, "en": gas.EN}
     var.update(extra)
-    lmp = [PATCHED.get(case, args.lmp), "-in", os.path.join(HERE, infile), "-log", log,
+    lmp = [args.lmp, "-in", os.path.join(HERE, infile), "-log", log,
            "-screen", "none"]
     for k, v in var.items():
         lmp += ["-var", k, str(v)]
@@ -348,18 +330,16 @@ def targets(summ):
         return s["pss"][0] if s.get("pss") else None
     rows = []
     b3 = pss("body3")
-    for suffix, what in (("", ""), ("p", " (+ patches)")):
-        r3, r1 = pss("rod3" + suffix), pss("rod1" + suffix)
-        if ref and r3:
-            rows.append([f"rods xi=3{what} cost <= 1.5x LAMMPS spheres", f"{ref / r3:.2f}x",
-                         "met" if ref / r3 <= 1.5 else f"missed by {ref / r3 / 1.5:.2f}x"])
-        if ref and r1:
-            rows.append([f"rods l=0{what} cost <= 1.2x LAMMPS spheres", f"{ref / r1:.2f}x",
-                         "met" if ref / r1 <= 1.2 else f"missed by {ref / r1 / 1.2:.2f}x"])
-        if r3 and b3:
-            rows.append([f"rods xi=3{what} >= 20x the particle-steps/s of BODY rods",
-                         f"{r3 / b3:.1f}x",
-                         "met" if r3 / b3 >= 20 else f"missed by {20 / (r3 / b3):.2f}x"])
+    r3, r1 = pss("rod3"), pss("rod1")
+    if ref and r3:
+        rows.append(["rods xi=3 cost <= 1.5x LAMMPS spheres", f"{ref / r3:.2f}x",
+                     "met" if ref / r3 <= 1.5 else f"missed by {ref / r3 / 1.5:.2f}x"])
+    if ref and r1:
+        rows.append(["rods l=0 cost <= 1.2x LAMMPS spheres", f"{ref / r1:.2f}x",
+                     "met" if ref / r1 <= 1.2 else f"missed by {ref / r1 / 1.2:.2f}x"])
+    if r3 and b3:
+        rows.append(["rods xi=3 >= 20x the particle-steps/s of BODY rods", f"{r3 / b3:.1f}x",
+                     "met" if r3 / b3 >= 20 else f"missed by {20 / (r3 / b3):.2f}x"])
     if ref:
         rows.append(["LAMMPS spheres, issue's figure ~6.7e7", f"{ref:.3e}", "(reference)"])
     if rows:
@@ -407,11 +387,7 @@ def main():
     p.add_argument("--no-mpi", action="store_true")
     p.add_argument("--no-large", action="store_true", help="skip N=262144")
     p.add_argument("--quick", action="store_true", help="1 repetition, 1/10 of the steps")
-    p.add_argument("--lmp-patched", help="also run the rods with this binary "
-                   "(bench/build_patched.sh: the proposals of bench/patches applied)")
     args = p.parse_args()
-    if args.lmp_patched:
-        add_patched_cases(os.path.abspath(args.lmp_patched))
     if args.quick:
         args.reps, args.steps_scale = 1, args.steps_scale * 0.1
     args.lmp = os.path.abspath(args.lmp)

@@ -51,6 +51,25 @@ endif()
 if(SPHEROCYL_FFTW3_FOUND)
   target_link_libraries(lammps PRIVATE PkgConfig::SPHEROCYL_FFTW3)
   target_compile_definitions(lammps PRIVATE SPHEROCYL_FFTW3)
+else()
+  # no pkg-config file (or no pkg-config): look for the header and library, also under
+  # -D FFTW3_ROOT=DIR or the environment's FFTW3_ROOT (cluster module systems set it)
+  find_path(SPHEROCYL_FFTW3_INCLUDE fftw3.h HINTS ${FFTW3_ROOT} ENV FFTW3_ROOT
+            PATH_SUFFIXES include)
+  find_library(SPHEROCYL_FFTW3_LIBRARY fftw3 HINTS ${FFTW3_ROOT} ENV FFTW3_ROOT
+               PATH_SUFFIXES lib lib64 lib/x86_64-linux-gnu)
+  if(SPHEROCYL_FFTW3_INCLUDE AND SPHEROCYL_FFTW3_LIBRARY)
+    target_include_directories(lammps PRIVATE ${SPHEROCYL_FFTW3_INCLUDE})
+    target_link_libraries(lammps PRIVATE ${SPHEROCYL_FFTW3_LIBRARY})
+    target_compile_definitions(lammps PRIVATE SPHEROCYL_FFTW3)
+    set(SPHEROCYL_FFTW3_FOUND TRUE)
+  endif()
+endif()
+if(SPHEROCYL_FFTW3_FOUND)
+  message(STATUS "SPHEROCYL: FFTW3 found, compute hcs/modes enabled")
+else()
+  message(STATUS "SPHEROCYL: no FFTW3 (libfftw3-dev, or -D FFTW3_ROOT=DIR): compute hcs/modes "
+                 "will stop with an error saying so")
 endif()
 
 # The package as a LAMMPS "installed package" name in lmp -h is LAMMPS's own list; our styles

@@ -9,6 +9,12 @@ are not run again. Writes the figures and report.rst into --doc.
   tools/run_hcs_study.py --n 32768 --np 16 --runs out/study-32k       # the paper's size
   tools/run_hcs_study.py --xi 1 3 --en 0.88 --n 300                    # a reduced grid
   tools/run_hcs_study.py --report-only                                 # figures from done runs
+  tools/run_hcs_study.py --lmp build-gpu/lmp --kokkos --jobs 4 --n 32768 --xi 1.5 2 3 4 \
+      --en 0.88 0.96 --no-validation --runs out/study-32k-gpu     # the paper's size on one GPU
+
+--kokkos runs the /kk styles on one GPU (runner.KOKKOS_GPU_ARGS) and the sphere references with
+gran/hooke/history/kk (contacts sampled every 100 steps); --jobs runs several cases at once
+(they share the GPU, which one N = 32768 case does not fill).
 
 Each run: elastic stage of 5 collisions per particle, then dissipation until
 T_tr/T_tr(0) < --tstop (default 0.04, i.e. tau ~ 4 for spheres).
@@ -29,14 +35,16 @@ def cases(a):
     grid = [runner.Case("rods", a.n, xi, en, seed=a.seed, vth=a.vth, tstop=a.tstop,
                         modes=a.modes, damping=a.damping)
             for en in a.en for xi in a.xi]
+    sph = dict(pair="gran/hooke/history", cevery=100) if a.kokkos else {}
     refs = [runner.Case("granular-spheres", a.n, 1.0, en, seed=a.seed, vth=a.vth, tstop=a.tstop,
-                        modes=a.modes) for en in a.en] if not a.no_spheres else []
+                        modes=a.modes, **sph) for en in a.en] if not a.no_spheres else []
     val = []
     if not a.no_validation:
         val = [runner.Case("granular-spheres", a.validation_n, 1.0, 0.5, seed=3, vth=5.0,
-                           tstop=0, tcool=25.0, modes=16, eta=0.2, nsnap=2, tag="clustering"),
+                           tstop=0, tcool=25.0, modes=16, eta=0.2, nsnap=2, tag="clustering",
+                           **sph),
                runner.Case("granular-spheres", a.validation_n, 1.0, 0.96, seed=3, vth=5.0,
-                           tstop=0, tcool=0.4, modes=16, eta=0.2, nsnap=2, tag="control")]
+                           tstop=0, tcool=0.4, modes=16, eta=0.2, nsnap=2, tag="control", **sph)]
     return grid, refs, val
 
 
@@ -53,6 +61,11 @@ def main(argv=None):
     p.add_argument("--damping", default="reduced", choices=["reduced", "effective"])
     p.add_argument("--np", type=int, default=1, help="MPI ranks per run")
     p.add_argument("--mpirun", default="/usr/bin/mpirun")
+    p.add_argument("--jobs", type=int, default=1, help="cases run at the same time")
+    p.add_argument("--kokkos", action="store_true",
+                   help="the /kk styles on one GPU: " + " ".join(runner.KOKKOS_GPU_ARGS))
+    p.add_argument("--lmp-args", default="",
+                   help="other LAMMPS command-line arguments (replace those of --kokkos)")
     p.add_argument("--runs", default=os.path.join(runner.ROOT, "out", "study"))
     p.add_argument("--doc", default=os.path.join(runner.ROOT, "doc", "validation"))
     p.add_argument("--no-spheres", action="store_true", help="skip the granular sphere runs")
@@ -61,6 +74,7 @@ def main(argv=None):
     p.add_argument("--force", action="store_true", help="rerun finished cases")
     p.add_argument("--report-only", action="store_true", help="no runs; report finished ones")
     a = p.parse_args(argv)
+    lmp_args = a.lmp_args.split() or (runner.KOKKOS_GPU_ARGS if a.kokkos else [])
     grid, refs, val = cases(a)
     allc = grid + refs + val
     t0 = time.time()
@@ -71,7 +85,7 @@ def main(argv=None):
         print(f"{len(allc)} cases in {a.runs} ({len(grid)} rods, {len(refs)} sphere references, "
               f"{len(val)} breakdown runs)", flush=True)
         res = {c.name: r for c, r in zip(allc, runner.run_grid(allc, a.lmp, a.runs, a.np, a.mpirun,
-                                                              a.force))}
+                                                              a.force, a.jobs, lmp_args))}
     grid_res = [res[c.name] for c in grid + refs if c.name in res]
     extra = {}
     sph = [res[c.name] for c in refs if c.name in res and c.en == a.en[0]]
@@ -87,8 +101,10 @@ def main(argv=None):
     wall = sum(r.get("wall_s", 0) for r in res.values())
     head = (f"Grid: xi = {' '.join(f'{x:g}' for x in a.xi)}; e_n = "
             f"{' '.join(f'{e:g}' for e in a.en)}; N = {a.n}; v_th = {a.vth} m/s; stop at "
-            f"T_tr/T_tr(0) < {a.tstop}; damping {a.damping}; {a.np} MPI rank(s). "
-            f"LAMMPS wall time of the runs: {wall / 60:.1f} min.")
+            f"T_tr/T_tr(0) < {a.tstop}; damping {a.damping}; {a.np} MPI rank(s)"
+            + (f", LAMMPS arguments {' '.join(lmp_args)}, {a.jobs} runs at a time" if lmp_args
+               else "") +
+            f". LAMMPS wall time of the runs: {wall / 60:.1f} min.")
     extra_text = ""
     if "modes" in extra:
         rc, rn = extra["modes"][0][1], extra["modes"][1][1]

@@ -2,11 +2,18 @@
 """Particle-steps per second of the rod gas (spherocyl/hooke/kk + nve/fincham/kk) and of
 LAMMPS's gran/hooke/history/kk + nve/sphere/kk spheres at the same N, particle volume,
 packing 0.045, k_n and e_n (tests/kokkos/in.kk_gas), one GPU. Prints one table row per run
-and the peak GPU memory seen by nvidia-smi during it.
+and the peak GPU memory seen by nvidia-smi during it. With --ncu n:steps it also times every
+kernel of one short run per case at N = n^3 with Nsight Compute (ncu, gpu__time_duration.sum)
+and prints the split per time step.
 
   bench_kokkos.py --lmp build/lmp --workdir DIR [--sizes 32:2000,64:1000,128:400,200:200]
+                  [--ncu 64:100]
 """
 import argparse
+import collections
+import csv
+import io
+import re
 import os
 import shutil
 import subprocess
@@ -42,12 +49,56 @@ def loop_time(log):
     return last['time'], last['steps'], last['atoms']
 
 
+def kernel_label(name):
+    """A short name for a demangled Kokkos kernel: the LAMMPS functor class and its tag."""
+    cls = re.findall(r"LAMMPS_NS::(\w+)", name)
+    tag = re.findall(r"(Tag\w+)", name)
+    kind = re.search(r"Kokkos::Impl::(Parallel\w+|ParallelScan\w*)", name)
+    parts = [cls[0] if cls else None, tag[0] if tag else None]
+    label = " ".join(p for p in parts if p)
+    if not label:
+        label = name[:70]
+    return (kind.group(1) + " " if kind else "") + label
+
+
+def ncu_split(lmp, workdir, kk, neigh, n, steps, style):
+    """Per-kernel GPU time of one run (ncu --csv --page raw): {label: (launches, total ms)}."""
+    ncu = shutil.which('ncu')
+    if ncu is None:
+        return None
+    cmd = [ncu, '--metrics', 'gpu__time_duration.sum', '--csv', '--page', 'raw',
+           '--kernel-name-base', 'demangled', lmp, '-in', 'in.kk_gas', '-log', 'none',
+           '-screen', 'none', '-echo', 'none'] + kk + \
+        ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off', '-var', 'n', str(n), '-var', 'steps',
+         str(steps), '-var', 'style', style]
+    r = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=1800)
+    text = r.stdout[r.stdout.find('"ID"'):] if '"ID"' in r.stdout else ''
+    rows = list(csv.reader(io.StringIO(text)))
+    if len(rows) < 3:
+        print(f'ncu gave no kernel table (rc {r.returncode}): {r.stderr[-500:]}')
+        return None
+    head, units = rows[0], rows[1]
+    ki, ti = head.index('Kernel Name'), head.index('gpu__time_duration.sum')
+    scale = {'nsecond': 1e-6, 'usecond': 1e-3, 'msecond': 1.0, 'second': 1e3}.get(units[ti], 1e-6)
+    out = collections.defaultdict(lambda: [0, 0.0])
+    for row in rows[2:]:
+        try:
+            t = float(row[ti].replace(',', ''))
+        except (ValueError, IndexError):
+            continue
+        e = out[kernel_label(row[ki])]
+        e[0] += 1
+        e[1] += t * scale
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--lmp', required=True)
     ap.add_argument('--workdir', required=True)
     ap.add_argument('--sizes', default='32:2000,64:1000,128:400,200:200')
     ap.add_argument('--cases', default='rod:half,rod:full,sphere:half')
+    ap.add_argument('--ncu', default=None, help='n:steps of the per-kernel split (ncu)')
     a = ap.parse_args()
     a.lmp = os.path.abspath(a.lmp)
     kk = tl.kokkos_args(a.lmp)
@@ -81,6 +132,20 @@ def main():
             t, s, natoms = loop_time(os.path.join(a.workdir, log))
             print(f'{style:7s} {neigh:5s} {natoms:9d} {s:6d} {t:9.3f} {1e3 * t / s:9.3f} '
                   f'{natoms * s / t:17.4e} {mon.peak:9d}', flush=True)
+    if a.ncu:
+        n, steps = map(int, a.ncu.split(':'))
+        for case in a.cases.split(','):
+            style, neigh = case.split(':')
+            split = ncu_split(a.lmp, a.workdir, kk, neigh, n, steps, style)
+            if not split:
+                continue
+            total = sum(v[1] for v in split.values())
+            print(f'\nper-kernel GPU time, {style} {neigh}, N = {n ** 3}, {steps} steps (+ setup), '
+                  f'ncu gpu__time_duration.sum: {total / steps:.4f} ms/step in kernels')
+            print(f'{"kernel":72s} {"launches":>8s} {"us/step":>9s} {"%":>6s}')
+            for label, (cnt, ms) in sorted(split.items(), key=lambda kv: -kv[1][1])[:14]:
+                print(f'{label[:72]:72s} {cnt:8d} {1e3 * ms / steps:9.2f} '
+                      f'{100 * ms / total:6.1f}')
     return 0
 
 

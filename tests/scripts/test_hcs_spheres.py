@@ -3,7 +3,10 @@
 """Spheres (l = 0): the Haff cooling time of our styles (atom_style spherocyl, pair_style
 spherocyl/hooke, fix nve/fincham) agrees with LAMMPS's granular spheres (atom_style sphere,
 pair_style granular hooke + coeff_restitution, fix nve/sphere) from the same start within 2 %,
-and both agree with Enskog's t0 = 6/((1 - e^2) omega_0) within 5 %.
+and both agree with Enskog's t0 = 6/((1 - e^2) omega_0) within 5 %. The collisions our pair
+style counts (compute contacts/spherocyl: contact onsets) agree with Enskog's collision
+frequency integrated over the measured T_tr(t) within 4 %; LAMMPS's spheres have no onset
+count, only the contact-duration estimate of the input (printed, within 6 %).
 N = 1000, e_n = 0.88, 5 elastic collisions per particle, cooling to T_tr/T_tr(0) = 0.06."""
 import os
 import sys
@@ -33,4 +36,8 @@ c.check(abs(d) < 0.02, f"spherocyl l=0 vs LAMMPS granular spheres: t0 differs by
 for lab, r in (("spherocyl l=0", ours), ("granular", gran)):
     e = r["t0_ratio_enskog"] - 1
     c.check(abs(e) < 0.05, f"{lab} vs Enskog: t0 differs by {100 * e:+.2f} %")
+ce, cg = ours["collision_ratio_enskog"] - 1, gran["collision_ratio_enskog"] - 1
+c.check(abs(ce) < 0.04, f"spherocyl l=0: counted collisions vs Enskog {100 * ce:+.2f} % "
+        f"({ours['collisions_per_particle']:.2f} / {ours['collisions_enskog_sphere']:.2f})")
+c.check(abs(cg) < 0.06, f"granular: contact-duration estimate vs Enskog {100 * cg:+.2f} %")
 c.exit()

@@ -3,6 +3,7 @@ snapshots) into the numbers of the study: Haff fit, D_c, Delta(tau), T_tr/T_rot,
 end of the homogeneous regime."""
 import json
 import math
+import os
 
 import numpy as np
 
@@ -67,6 +68,12 @@ def analyze(prefix, log_path, fit_fraction_max=None):
            "G_sph": gsph, "omega0": omega0, "t_end_run": float(t[-1]), "t_homogeneous": t_end,
            "breakdown": brk, "collisions_per_particle": float(s["coll"][-1]),
            "dt": info["dt"], "log": log_path}
+    # collisions against Enskog: the same-volume sphere gas at the measured T_tr(t) (for l = 0
+    # the ratio tests the count, for rods it is their collision enhancement)
+    c_e = kinetics.enskog_collisions(t, ttr, n, sigma, nu, m)
+    if c_e[-1] > 0:
+        res.update({"collisions_enskog_sphere": float(c_e[-1]),
+                    "collision_ratio_enskog": float(s["coll"][-1] / c_e[-1])})
     if en < 1.0:
         t0_e = kinetics.haff_t0_enskog(en, omega0)
         t0_tr, _, rms_tr = fits.fit_haff_t0(t[win], ttr[win], temp0=float(ttr[0]))
@@ -95,9 +102,15 @@ def analyze(prefix, log_path, fit_fraction_max=None):
     res["snapshots"] = []
     for step, cols in snaps:
         st = snapshot_stats(cols)
+        # the scaled histograms too, so that the figures need no snapshot files (runs made
+        # elsewhere, e.g. on a GPU machine, come back as result.json and PREFIX.temps)
+        cv, hv, _ = fits.histogram_scaled(st["v"])
+        _, hw, _ = fits.histogram_scaled(st["w_tumble"])
         res["snapshots"].append({"step": step, "time": step * info["dt"],
                                  "kurtosis_v": st["kurtosis_v"], "kurtosis_w": st["kurtosis_w"],
-                                 "axial_spin_fraction": st.get("axial_spin_fraction")})
+                                 "axial_spin_fraction": st.get("axial_spin_fraction"),
+                                 "hist_centres": cv.tolist(), "hist_v": hv.tolist(),
+                                 "hist_w": hw.tolist()})
     return res
 
 
@@ -107,5 +120,12 @@ def save(res, path):
 
 
 def load(path):
+    """A saved result; its prefix and log are taken to be in the folder of path (they lie
+    beside result.json), so a run folder can be moved or copied from another machine."""
     with open(path) as f:
-        return json.load(f)
+        res = json.load(f)
+    here = os.path.dirname(os.path.abspath(path))
+    for key in ("prefix", "log"):
+        if key in res:
+            res[key] = os.path.join(here, os.path.basename(res[key]))
+    return res

@@ -20,6 +20,16 @@ def enskog_omega0(n, sigma, nu, t0, m):
     return 4.0 * math.sqrt(math.pi) * n * sigma**2 * carnahan_starling_g(nu) * math.sqrt(t0 / m)
 
 
+def enskog_collisions(t, ttr, n, sigma, nu, m):
+    """Cumulative collisions per particle of an Enskog sphere gas whose temperature follows the
+    series ttr(t) (J): the trapezoidal integral of omega_0(T(t)) from t[0]."""
+    t, ttr = np.asarray(t, dtype=float), np.asarray(ttr, dtype=float)
+    w = np.array([enskog_omega0(n, sigma, nu, x, m) for x in ttr])
+    out = np.zeros_like(t)
+    out[1:] = np.cumsum(0.5 * (w[1:] + w[:-1]) * np.diff(t))
+    return out
+
+
 def g_sph(n, sigma, nu, t0, m):
     """The paper's Eq. 2, G_sph = 8 (2a)^2 n sqrt(pi/m) g(2a) T(0)^(1/2) with sigma = 2a.
     With T = m <v_x^2> this is twice the Enskog collision frequency per particle."""

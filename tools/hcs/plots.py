@@ -142,25 +142,34 @@ def fig5_dc(results, path):
 
 def fig6_distributions(res, path, times=None):
     """Scaled velocity and tumbling angular velocity distributions of one run at its snapshot
-    times (the snapshots nearest to `times` in s, if given), with the unit Gaussian."""
-    snaps = lammpslog.velocity_snapshots(res["prefix"])
+    times (the snapshots nearest to `times` in s, if given), with the unit Gaussian. Uses the
+    histograms saved in the result (analysis.analyze) when there are any, else the snapshots."""
+    snaps = res.get("snapshots") or []
+    if not snaps or "hist_v" not in snaps[0]:
+        snaps = []
+        for step, cols in lammpslog.velocity_snapshots(res["prefix"]):
+            st = analysis.snapshot_stats(cols)
+            c, hv, _ = fits.histogram_scaled(st["v"])
+            _, hw, _ = fits.histogram_scaled(st["w_tumble"])
+            snaps.append({"step": step, "kurtosis_v": st["kurtosis_v"],
+                          "kurtosis_w": st["kurtosis_w"], "hist_centres": c, "hist_v": hv,
+                          "hist_w": hw})
+    dt = res.get("dt") or 0.0
     if times:
-        dt0 = res.get("dt") or 0.0
-        pick = sorted({min(range(len(snaps)), key=lambda k: abs(snaps[k][0] * dt0 - tt))
+        pick = sorted({min(range(len(snaps)), key=lambda k: abs(snaps[k]["step"] * dt - tt))
                        for tt in times})
         snaps = [snaps[k] for k in pick]
     elif len(snaps) > 4:    # the start and three later times, evenly spread
         snaps = [snaps[int(round(i * (len(snaps) - 1) / 3))] for i in range(4)]
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
-    dt = res.get("dt") or 0.0
-    for k, (step, cols) in enumerate(snaps):
-        st = analysis.snapshot_stats(cols)
+    for k, sn in enumerate(snaps):
         col = plt.cm.plasma(k / max(len(snaps) - 1, 1))
-        lab = f"t = {step * dt:.3g} s"
-        c, h, g = fits.histogram_scaled(st["v"])
-        a.semilogy(c, h, "o", ms=3, color=col, label=f"{lab}, kurt {st['kurtosis_v']:.2f}")
-        c, h, g = fits.histogram_scaled(st["w_tumble"])
-        b.semilogy(c, h, "o", ms=3, color=col, label=f"{lab}, kurt {st['kurtosis_w']:.2f}")
+        lab = f"t = {sn['step'] * dt:.3g} s"
+        c = np.asarray(sn["hist_centres"])
+        a.semilogy(c, sn["hist_v"], "o", ms=3, color=col,
+                   label=f"{lab}, kurt {sn['kurtosis_v']:.2f}")
+        b.semilogy(c, sn["hist_w"], "o", ms=3, color=col,
+                   label=f"{lab}, kurt {sn['kurtosis_w']:.2f}")
     for ax in (a, b):
         x = np.linspace(-5, 5, 200)
         ax.semilogy(x, np.exp(-x * x / 2) / math.sqrt(2 * math.pi), "k--", label="Gaussian")
