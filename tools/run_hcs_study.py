@@ -25,7 +25,12 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from hcs import analysis, report, runner  # noqa: E402
+from hcs import analysis, runner  # noqa: E402
+
+try:    # a GPU machine may lack matplotlib: run there, draw here with --report-only
+    from hcs import report  # noqa: E402
+except ImportError as e:
+    report, NO_REPORT = None, str(e)
 
 XI = [1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0]
 EN = [0.88, 0.90, 0.96]
@@ -86,6 +91,10 @@ def main(argv=None):
               f"{len(val)} breakdown runs)", flush=True)
         res = {c.name: r for c, r in zip(allc, runner.run_grid(allc, a.lmp, a.runs, a.np, a.mpirun,
                                                               a.force, a.jobs, lmp_args))}
+    if report is None:
+        print(f"no figures or report ({NO_REPORT}): the results are in {a.runs}; run this again "
+              "with --report-only where matplotlib is")
+        return 0
     grid_res = [res[c.name] for c in grid + refs if c.name in res]
     extra = {}
     sph = [res[c.name] for c in refs if c.name in res and c.en == a.en[0]]

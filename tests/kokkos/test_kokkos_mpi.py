@@ -40,13 +40,15 @@ def main():
                              extra=kk + ['-pk', 'kokkos', 'neigh', nf, 'newton', 'off'],
                              variables={**base, 'out': f'dump.kk.{tag}'}, timeout=1800)
             log = open(os.path.join(a.workdir, f'log.kk.{tag}')).read()
-            procs = tl.lammpslog.loop_times(log)[-1]['procs']
+            last = tl.lammpslog.loop_times(log)[-1]
+            procs = last['procs']
             g = tl.lammpsdump.read_last(os.path.join(a.workdir, f'dump.kk.{tag}'))
             err = tl.per_atom_state_differences(c, g)
             worst = max(e.max() for e in err.values())
             print(f'{case:12s} neigh {nf}, {procs} ranks ({" ".join(kk)}): N={len(c)} max '
                   'per-atom relative difference to 1 CPU rank '
-                  + ' '.join(f'{k}={v.max():.2e}' for k, v in err.items()))
+                  + ' '.join(f'{k}={v.max():.2e}' for k, v in err.items())
+                  + f'; {1e3 * last["time"] / last["steps"]:.3f} ms/step')
             # the run must have used the /kk pair style (neighbor list info of the log)
             if procs != a.ranks or 'pair spherocyl/hooke/kk' not in log:
                 ok = False
