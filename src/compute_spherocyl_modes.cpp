@@ -121,26 +121,9 @@ void ComputeSpherocylModes::compute_array()
 
 void ComputeSpherocylModes::evaluate()
 {
-#ifdef SPHEROCYL_FFTW3
-  double **x = atom->x;
-  double **v = atom->v;
-  int *mask = atom->mask;
-  int *type = atom->type;
-  double *rmass = atom->rmass;
-  double *mass = atom->mass;
-  const int nlocal = atom->nlocal;
-
   // group mass, momentum, sum of m^2: the centre-of-mass velocity and the shot-noise level
   double loc[5] = {0.0, 0.0, 0.0, 0.0, 0.0}, all[5];
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double m = rmass ? rmass[i] : mass[type[i]];
-    loc[0] += m;
-    loc[1] += m * v[i][0];
-    loc[2] += m * v[i][1];
-    loc[3] += m * v[i][2];
-    loc[4] += m * m;
-  }
+  sum_group(loc);
   MPI_Allreduce(loc, all, 5, MPI_DOUBLE, MPI_SUM, world);
   const double mtot = all[0], sum_m2 = all[4];
   for (int k = 0; k < NVEC; k++) vector[k] = 0.0;
@@ -149,37 +132,76 @@ void ComputeSpherocylModes::evaluate()
   if (mtot <= 0.0) return;
   const double vcm[3] = {all[1] / mtot, all[2] / mtot, all[3] / mtot};
 
-  // cloud-in-cell assignment of mass and momentum relative to the centre of mass
-  std::memset(grid, 0, sizeof(double) * NFIELD * ncell);
-  const double *lo = domain->boxlo;
-  const double h[3] = {domain->xprd / ngrid, domain->yprd / ngrid, domain->zprd / ngrid};
-  double sum_m2v2_loc = 0.0;
+  double m2v2_ke[2] = {0.0, 0.0};
+  bin_group(vcm, m2v2_ke);
+  modes_from_grid(mtot, sum_m2, m2v2_ke);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeSpherocylModes::sum_group(double sums[5])
+{
+  double **v = atom->v;
+  int *mask = atom->mask;
+  int *type = atom->type;
+  double *rmass = atom->rmass;
+  double *mass = atom->mass;
+  const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double m = rmass ? rmass[i] : mass[type[i]];
-    const double dv[3] = {v[i][0] - vcm[0], v[i][1] - vcm[1], v[i][2] - vcm[2]};
-    sum_m2v2_loc += m * m * (dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]);
-    int j0[3], j1[3];
-    double f[3];
-    for (int d = 0; d < 3; d++) cic_1d((x[i][d] - lo[d]) / h[d], ngrid, j0[d], j1[d], f[d]);
-    const double q[NFIELD] = {m, m * dv[0], m * dv[1], m * dv[2]};
-    for (int a = 0; a < 2; a++) {
-      const int ix = a ? j1[0] : j0[0];
-      const double wx = a ? f[0] : 1.0 - f[0];
-      for (int b = 0; b < 2; b++) {
-        const int iy = b ? j1[1] : j0[1];
-        const double wy = b ? f[1] : 1.0 - f[1];
-        for (int c = 0; c < 2; c++) {
-          const int iz = c ? j1[2] : j0[2];
-          const double w = wx * wy * (c ? f[2] : 1.0 - f[2]);
-          const bigint cell = ((bigint) ix * ngrid + iy) * ngrid + iz;
-          for (int fld = 0; fld < NFIELD; fld++) grid[fld * ncell + cell] += w * q[fld];
-        }
-      }
-    }
+    sums[0] += m;
+    sums[1] += m * v[i][0];
+    sums[2] += m * v[i][1];
+    sums[3] += m * v[i][2];
+    sums[4] += m * m;
   }
-  double sum_m2v2 = 0.0;
-  MPI_Allreduce(&sum_m2v2_loc, &sum_m2v2, 1, MPI_DOUBLE, MPI_SUM, world);
+}
+
+/* ----------------------------------------------------------------------
+   cloud-in-cell assignment of mass and momentum relative to the centre of mass
+------------------------------------------------------------------------- */
+
+void ComputeSpherocylModes::bin_group(const double vcm[3], double sums[2])
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  int *mask = atom->mask;
+  int *type = atom->type;
+  double *rmass = atom->rmass;
+  double *mass = atom->mass;
+  const int nlocal = atom->nlocal;
+
+  std::memset(grid, 0, sizeof(double) * NFIELD * ncell);
+  const double *lo = domain->boxlo;
+  const double h[3] = {domain->xprd / ngrid, domain->yprd / ngrid, domain->zprd / ngrid};
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double m = rmass ? rmass[i] : mass[type[i]];
+    double q[NFIELD], m2v2, ke;
+    mode_charges(m, v[i], vcm, q, m2v2, ke);
+    sums[0] += m2v2;
+    sums[1] += ke;
+    int cell[8];
+    double w[8];
+    cic_nodes(x[i], lo, h, ngrid, cell, w);
+    for (int n = 0; n < 8; n++)
+      for (int fld = 0; fld < NFIELD; fld++) grid[fld * ncell + cell[n]] += w[n] * q[fld];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the host part after binning: sum the grid and the rank sums local = {sum m^2 |v - vcm|^2,
+   KE relative to vcm} over ranks, transform, average per shell
+------------------------------------------------------------------------- */
+
+void ComputeSpherocylModes::modes_from_grid(double mtot, double sum_m2, const double local[2])
+{
+#ifdef SPHEROCYL_FFTW3
+  double m2v2_ke[2];
+  MPI_Allreduce(local, m2v2_ke, 2, MPI_DOUBLE, MPI_SUM, world);
+  const double sum_m2v2 = m2v2_ke[0];
+  const double ke = m2v2_ke[1];    // for the flow fraction
   MPI_Allreduce(grid, gridall, NFIELD * ncell, MPI_DOUBLE, MPI_SUM, world);
 
   // transform the four fields; keep |rho_k|^2 and the momentum split per mode
@@ -204,17 +226,6 @@ void ComputeSpherocylModes::evaluate()
   const double s_norm = 1.0 / sum_m2;                                // S = 1 uncorrelated
   const double perp_norm = sum_m2v2 > 0.0 ? 1.5 / sum_m2v2 : 0.0;    // 2/3 sum m^2 v^2
   const double par_norm = sum_m2v2 > 0.0 ? 3.0 / sum_m2v2 : 0.0;     // 1/3 sum m^2 v^2
-  double ke = 0.0;    // translational KE relative to the centre of mass, for the flow fraction
-  {
-    double keloc = 0.0;
-    for (int i = 0; i < nlocal; i++) {
-      if (!(mask[i] & groupbit)) continue;
-      const double m = rmass ? rmass[i] : mass[type[i]];
-      const double dv[3] = {v[i][0] - vcm[0], v[i][1] - vcm[1], v[i][2] - vcm[2]};
-      keloc += 0.5 * m * (dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]);
-    }
-    MPI_Allreduce(&keloc, &ke, 1, MPI_DOUBLE, MPI_SUM, world);
-  }
 
   std::memset(shell_sum, 0, sizeof(double) * nshell * NCOL);
   double fund_w = 0.0, fund_s = 0.0, fund_perp = 0.0, fund_par = 0.0, fund_flow = 0.0;

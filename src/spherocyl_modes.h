@@ -2,8 +2,9 @@
    SPHEROCYL package for LAMMPS: soft spherocylinders.
 ------------------------------------------------------------------------- */
 
-// Kernels of compute hcs/modes: cloud-in-cell assignment to a periodic grid, its window
-// function, and the split of a Fourier momentum mode into longitudinal and transverse parts.
+// Kernels of compute hcs/modes (CPU and /kk): cloud-in-cell assignment to a periodic grid, its
+// window function, and the split of a Fourier momentum mode into longitudinal and transverse
+// parts.
 
 #ifndef LMP_SPHEROCYL_MODES_H
 #define LMP_SPHEROCYL_MODES_H
@@ -24,6 +25,45 @@ SPHEROCYL_INLINE void cic_1d(double s, int ng, int &j0, int &j1, double &f)
   if (j < 0) j += ng;
   j0 = j;
   j1 = (j + 1 == ng) ? 0 : j + 1;
+}
+
+// The 8 cloud-in-cell nodes of a particle at x on a periodic ng^3 grid of spacing h from lo,
+// as flat indices (ix ng + iy) ng + iz (below 2^24 for ng <= 256), and their weights.
+SPHEROCYL_INLINE void cic_nodes(const double x[3], const double lo[3], const double h[3], int ng,
+                                int cell[8], double w[8])
+{
+  int j0[3], j1[3];
+  double f[3];
+  for (int d = 0; d < 3; d++) cic_1d((x[d] - lo[d]) / h[d], ng, j0[d], j1[d], f[d]);
+  int n = 0;
+  for (int a = 0; a < 2; a++) {
+    const int ix = a ? j1[0] : j0[0];
+    const double wx = a ? f[0] : 1.0 - f[0];
+    for (int b = 0; b < 2; b++) {
+      const int iy = b ? j1[1] : j0[1];
+      const double wy = b ? f[1] : 1.0 - f[1];
+      for (int c = 0; c < 2; c++, n++) {
+        cell[n] = (ix * ng + iy) * ng + (c ? j1[2] : j0[2]);
+        w[n] = wx * wy * (c ? f[2] : 1.0 - f[2]);
+      }
+    }
+  }
+}
+
+// What a particle of mass m and velocity v puts on the grid, relative to the centre-of-mass
+// velocity vcm: q = (m, m dv) with dv = v - vcm; and its m^2 |dv|^2 (the noise level of the
+// momentum modes) and kinetic energy m |dv|^2 / 2.
+SPHEROCYL_INLINE void mode_charges(double m, const double v[3], const double vcm[3], double q[4],
+                                   double &m2v2, double &ke)
+{
+  const double dv[3] = {v[0] - vcm[0], v[1] - vcm[1], v[2] - vcm[2]};
+  const double dv2 = dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2];
+  q[0] = m;
+  q[1] = m * dv[0];
+  q[2] = m * dv[1];
+  q[3] = m * dv[2];
+  m2v2 = m * m * dv2;
+  ke = 0.5 * m * dv2;
 }
 
 // Signed wave number of FFT index i on an ng grid: 0, 1, ..., ng/2, -(ng/2 - 1), ..., -1.

@@ -60,6 +60,32 @@ TEST(ModesKernel, CicWeightsWrapPeriodically)
   EXPECT_EQ(signed_index(4, 8), 4);
 }
 
+TEST(ModesKernel, CicNodesAndChargesOfOneParticle)
+{
+  // grid 8^3 of spacing 0.5 from -1: x = (0.25, 2.9, -1.0) sits at s = (2.5, 7.8, 0)
+  const double x[3] = {0.25, 2.9, -1.0}, lo[3] = {-1.0, -1.0, -1.0}, h[3] = {0.5, 0.5, 0.5};
+  int cell[8];
+  double w[8];
+  cic_nodes(x, lo, h, 8, cell, w);
+  double sum = 0.0;
+  for (double wn : w) sum += wn;
+  EXPECT_NEAR(sum, 1.0, 1e-15);
+  EXPECT_EQ(cell[0], (2 * 8 + 7) * 8 + 0);
+  EXPECT_NEAR(w[0], 0.5 * 0.2 * 1.0, 1e-15);
+  EXPECT_EQ(cell[7], (3 * 8 + 0) * 8 + 1);    // y wraps to node 0
+  EXPECT_NEAR(w[7], 0.5 * 0.8 * 0.0, 1e-15);
+  EXPECT_NEAR(w[2], 0.5 * 0.8 * 1.0, 1e-15);
+  const double v[3] = {1.0, 2.0, 3.0}, vcm[3] = {1.0, 0.0, 1.0};
+  double q[4], m2v2, ke;
+  mode_charges(2.0, v, vcm, q, m2v2, ke);
+  EXPECT_DOUBLE_EQ(q[0], 2.0);
+  EXPECT_DOUBLE_EQ(q[1], 0.0);
+  EXPECT_DOUBLE_EQ(q[2], 4.0);
+  EXPECT_DOUBLE_EQ(q[3], 4.0);
+  EXPECT_DOUBLE_EQ(m2v2, 4.0 * 8.0);
+  EXPECT_DOUBLE_EQ(ke, 8.0);
+}
+
 TEST(ModesKernel, SplitIntoLongitudinalAndTransverse)
 {
   const int n[3] = {0, 2, 0};
