@@ -17,6 +17,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "spherocyl_coeffs.h"
 #include "tokenizer.h"
 #include "update.h"
 
@@ -325,45 +326,6 @@ void PairSpherocylHooke::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   keyword value pairs of pair_coeff (or of a parameter set): kn en kt gammat mu
-------------------------------------------------------------------------- */
-
-ContactCoeffs PairSpherocylHooke::parse_coeff_keywords(const std::vector<std::string> &words)
-{
-  enum { KN = 0, EN, KT, GAMMAT, MU };
-  static const char *names[5] = {"kn", "en", "kt", "gammat", "mu"};
-  double c[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
-  bool seen[5] = {false, false, false, false, false};
-  for (std::size_t iw = 0; iw < words.size(); iw += 2) {
-    int which = -1;
-    for (int k = 0; k < 5; k++)
-      if (words[iw] == names[k]) which = k;
-    if (which < 0)
-      error->all(FLERR, "Unknown pair_coeff spherocyl/hooke keyword {}: expected kn, en, kt, "
-                 "gammat or mu", words[iw]);
-    if (iw + 1 >= words.size())
-      error->all(FLERR, "Missing value of pair_coeff spherocyl/hooke keyword {}", words[iw]);
-    c[which] = utils::numeric(FLERR, words[iw + 1], false, lmp);
-    seen[which] = true;
-  }
-  if (!seen[KN] || !seen[EN])
-    error->all(FLERR, "Pair_coeff spherocyl/hooke needs both kn and en");
-  if (!(c[KN] > 0.0))
-    error->all(FLERR, "Pair_coeff spherocyl/hooke kn = {} must be > 0", c[KN]);
-  if (!(c[EN] > 0.0 && c[EN] <= 1.0))
-    error->all(FLERR, "Pair_coeff spherocyl/hooke en = {} must be in (0, 1]", c[EN]);
-  if (!(c[KT] >= 0.0))
-    error->all(FLERR, "Pair_coeff spherocyl/hooke kt = {} must be >= 0", c[KT]);
-  if (!(c[GAMMAT] >= 0.0))
-    error->all(FLERR, "Pair_coeff spherocyl/hooke gammat = {} must be >= 0", c[GAMMAT]);
-  if (!(c[MU] >= 0.0))
-    error->all(FLERR, "Pair_coeff spherocyl/hooke mu = {} must be >= 0", c[MU]);
-  if (c[KT] == 0.0 && (c[GAMMAT] > 0.0 || c[MU] > 0.0))
-    error->all(FLERR, "Pair_coeff spherocyl/hooke gammat and mu need a tangential spring kt > 0");
-  return contact_coeffs(c[KN], c[EN], c[KT], c[GAMMAT], c[MU]);
-}
-
-/* ----------------------------------------------------------------------
    a named set from a parameter file: lines "NAME keyword value ...", '#' comments
 ------------------------------------------------------------------------- */
 
@@ -416,10 +378,7 @@ void PairSpherocylHooke::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  static const char *keys[5] = {"kn", "en", "kt", "gammat", "mu"};
-  bool keyword_first = false;
-  for (auto &k : keys)
-    if (strcmp(arg[2], k) == 0) keyword_first = true;
+  const bool keyword_first = SpherocylCoeffs::is_keyword(arg[2]);
 
   std::vector<std::string> words;
   int iarg = 2;
@@ -428,7 +387,7 @@ void PairSpherocylHooke::coeff(int narg, char **arg)
     iarg = 4;
   }
   for (int k = iarg; k < narg; k++) words.emplace_back(arg[k]);
-  const ContactCoeffs c = parse_coeff_keywords(words);
+  const ContactCoeffs c = SpherocylCoeffs::parse(lmp, words, "pair_coeff spherocyl/hooke");
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {

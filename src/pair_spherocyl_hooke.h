@@ -91,7 +91,6 @@ class PairSpherocylHooke : public Pair {
   void check_rods_fit_box();
   void check_timestep();
   SpherocylKernel::ContactSettings contact_settings(int update_history) const;
-  SpherocylKernel::ContactCoeffs parse_coeff_keywords(const std::vector<std::string> &);
   std::vector<std::string> read_parameter_set(const std::string &, const std::string &);
 };
 

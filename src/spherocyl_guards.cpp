@@ -42,8 +42,8 @@ constexpr char WHY_CONTACT[] = "finds contacts between spheres of the cap radius
                                "centres, not between the rods";
 constexpr char USE_FINCHAM[] = "fix nve/fincham";
 constexpr char USE_FINCHAM_T[] = "fix nve/fincham (with fix langevin as a thermostat)";
-constexpr char USE_WALL[] = "fix wall/spherocyl (in preparation) or, for now, a wall of frozen "
-                            "spheres (length 0) that the pair style sees";
+constexpr char USE_WALL[] = "fix wall/spherocyl (planes, a z cylinder or any region, with the "
+                            "contact model of pair spherocyl/hooke)";
 constexpr char USE_CONTACTS[] = "compute contacts/spherocyl (in preparation)";
 
 const Guard FIX_GUARDS[] = {
