@@ -354,36 +354,33 @@ void FixWallSpherocyl::add_contact(int i, const ContactResult &res, int sum_slot
    planes and the z cylinder: exact closest points (spherocyl_wall.h)
 ------------------------------------------------------------------------- */
 
+FixedWalls FixWallSpherocyl::fixed_walls_now() const
+{
+  FixedWalls w;
+  w.style = wallstyle == ZCYLINDER ? WALL_ZCYLINDER : wallstyle;
+  w.has_lo = has_lo;
+  w.has_hi = has_hi;
+  w.radius = cylradius;
+  wall_motion(w.lo, w.hi, w.vwall);
+  w.vturn = (wallstyle == ZCYLINDER && wshear && motion_dim != 2) ? vshear : 0.0;
+  return w;
+}
+
 void FixWallSpherocyl::fixed_walls()
 {
-  double wlo, whi, vwall[3];
-  wall_motion(wlo, whi, vwall);
-  const bool turning = wallstyle == ZCYLINDER && wshear && motion_dim != 2;
+  const FixedWalls walls = fixed_walls_now();
   const ContactSettings settings = contact_settings();
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-
+  ContactResult res[2];
+  int which[2];
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const ContactRod ri = rod_of(atom, avec->length, i);
-    WallPoint wp;
-    ContactResult res;
-    if (wallstyle == ZCYLINDER) {
-      zcylinder_closest(ri.x, ri.axis, ri.half_length, cylradius, wp);
-      double vw[3] = {vwall[0], vwall[1], vwall[2]};
-      if (turning) zcylinder_surface_velocity(wp.n, vshear, vw);
-      if (wall_contact(ri, wp, vw, coeffs, settings, use_history ? history[i] : nullptr, res))
-        add_contact(i, res, -1);
-      continue;
-    }
-    for (int side = 0; side < 2; side++) {
-      if (!(side == 0 ? has_lo : has_hi)) continue;
-      axis_plane_closest(ri.x, ri.axis, ri.half_length, wallstyle, side == 0 ? wlo : whi,
-                         side == 0 ? 1.0 : -1.0, wp);
-      double *shear = use_history ? &history[i][3 * side] : nullptr;
-      if (wall_contact(ri, wp, vwall, coeffs, settings, shear, res))
-        add_contact(i, res, side == 0 ? SUM_LO : SUM_HI);
-    }
+    const int n = fixed_wall_contacts(ri, walls, coeffs, settings,
+                                      use_history ? history[i] : nullptr, res, which);
+    for (int k = 0; k < n; k++)
+      add_contact(i, res[k], wallstyle == ZCYLINDER ? -1 : (which[k] == 0 ? SUM_LO : SUM_HI));
   }
 }
 
@@ -522,21 +519,23 @@ double *FixWallSpherocyl::region_spring(int i, int iwall)
    global output: energy (scalar), forces on the walls and contact count (vector)
 ------------------------------------------------------------------------- */
 
+void FixWallSpherocyl::reduce_sums()
+{
+  if (sums_reduced) return;
+  local_sums();
+  MPI_Allreduce(sums_local, sums_all, NSUM, MPI_DOUBLE, MPI_SUM, world);
+  sums_reduced = 1;
+}
+
 double FixWallSpherocyl::compute_scalar()
 {
-  if (!sums_reduced) {
-    MPI_Allreduce(sums_local, sums_all, NSUM, MPI_DOUBLE, MPI_SUM, world);
-    sums_reduced = 1;
-  }
+  reduce_sums();
   return sums_all[SUM_ENERGY];
 }
 
 double FixWallSpherocyl::compute_vector(int n)
 {
-  if (!sums_reduced) {
-    MPI_Allreduce(sums_local, sums_all, NSUM, MPI_DOUBLE, MPI_SUM, world);
-    sums_reduced = 1;
-  }
+  reduce_sums();
   return sums_all[n];
 }
 

@@ -12,7 +12,7 @@ FixStyle(wall/spherocyl,FixWallSpherocyl);
 #define LMP_FIX_WALL_SPHEROCYL_H
 
 #include "fix.h"
-#include "spherocyl_contact_model.h"
+#include "spherocyl_wall.h"
 
 #include <vector>
 
@@ -79,6 +79,8 @@ class FixWallSpherocyl : public Fix {
 
   double sums_local[NSUM], sums_all[NSUM];
   int sums_reduced;
+  void reduce_sums();
+  virtual void local_sums() {}    // /kk: bring this proc's sums from the device
 
   void parse_wall(int narg, char **arg, int &iarg);
   void parse_keywords(int narg, char **arg, int iarg);
@@ -86,6 +88,7 @@ class FixWallSpherocyl : public Fix {
   SpherocylKernel::ContactSettings contact_settings() const;
   // position of the moving planes (lo, hi) and the wall velocity at this step
   void wall_motion(double &wlo, double &whi, double vwall[3]) const;
+  SpherocylKernel::FixedWalls fixed_walls_now() const;
   void fixed_walls();
   void region_walls();
   void add_contact(int i, const SpherocylKernel::ContactResult &res, int sum_slot);

@@ -150,6 +150,45 @@ SPHEROCYL_INLINE bool wall_contact(const ContactRod &ri, const WallPoint &wp,
   return true;
 }
 
+// The fixed walls of fix wall/spherocyl at one step: a pair of planes normal to x, y or z
+// (either may be absent), or the inside of a z cylinder.
+static constexpr int WALL_ZCYLINDER = 3;
+struct FixedWalls {
+  int style;            // 0, 1, 2: planes normal to x, y, z; WALL_ZCYLINDER
+  int has_lo, has_hi;   // planes: the lower (normal +e) and the upper (normal -e) one
+  double lo, hi;        // plane positions at this step
+  double radius;        // cylinder radius
+  double vwall[3];      // wall velocity
+  double vturn;         // cylinder turning about z with this surface speed (0: it does not)
+};
+
+// The contacts of one rod with the fixed walls, for the CPU fix and the /kk kernel alike: up to
+// two (a rod can touch both planes), in res[0..n-1], which[k] = 0 for the lower plane or the
+// cylinder, 1 for the upper plane. shear: the springs, 3 doubles per wall (lower, upper), or
+// nullptr without friction.
+SPHEROCYL_INLINE int fixed_wall_contacts(const ContactRod &ri, const FixedWalls &w,
+                                         const ContactCoeffs &c, const ContactSettings &s,
+                                         double *shear, ContactResult res[2], int which[2])
+{
+  int n = 0;
+  WallPoint wp;
+  if (w.style == WALL_ZCYLINDER) {
+    zcylinder_closest(ri.x, ri.axis, ri.half_length, w.radius, wp);
+    double vw[3] = {w.vwall[0], w.vwall[1], w.vwall[2]};
+    if (w.vturn != 0.0) zcylinder_surface_velocity(wp.n, w.vturn, vw);
+    if (wall_contact(ri, wp, vw, c, s, shear, res[n])) which[n++] = 0;
+    return n;
+  }
+  for (int side = 0; side < 2; side++) {
+    if (!(side == 0 ? w.has_lo : w.has_hi)) continue;
+    axis_plane_closest(ri.x, ri.axis, ri.half_length, w.style, side == 0 ? w.lo : w.hi,
+                       side == 0 ? 1.0 : -1.0, wp);
+    if (wall_contact(ri, wp, w.vwall, c, s, shear ? shear + 3 * side : nullptr, res[n]))
+      which[n++] = side;
+  }
+  return n;
+}
+
 // Golden-section search for the minimum of f on [lo, hi] down to a bracket of width tol;
 // returns the abscissa of the smallest value seen (fmin). Finds the minimum of a unimodal f;
 // otherwise a local one. f(s) is called about log(width / tol) / log(1.618) + 2 times.

@@ -1,10 +1,16 @@
 #!/usr/bin/python3
 # ctest-label: physics
-"""examples/dem/in.settle: 600 rods from spherocyl/create fall on a floor of frozen spheres
-and come to rest: no NaN, the kinetic energy at the end is below 2 % of its peak, the pile's
-centre of mass is within two rod diameters of the floor, no two rods overlap by more than 5 %
-of the rod radius (segment distance of the dumped state), the rods lie mostly flat (Q_zz < -0.15)."""
+"""examples/dem/in.settle: 600 rods from spherocyl/create fall into a box of fix
+wall/spherocyl walls (floor and four sides), and into a z cylinder, and come to rest: no NaN;
+the kinetic energy at the end is below 1e-4 of its peak; while falling no rod sinks into the
+floor deeper than the elastic estimate v sqrt(m/k_n) of the fastest drop; at rest no rod
+surface is more than 0.1 mm (2.5 % of r) beyond any wall (the sphere walls of LAMMPS let
+84-99 % of the rods sink by more than 1 mm, the deepest by l/2); the floor carries the weight
+to 5 % (the rest hangs on the side walls by friction); no two rods overlap by more than 5 % of
+r; the rods lie mostly flat (Q_zz < -0.2); tools/dem_profile.py gives a packing fraction
+between 0.45 and 0.65 in the lowest slabs."""
 import os
+import subprocess
 import sys
 
 import numpy as np
@@ -16,13 +22,8 @@ sys.path.insert(0, os.path.join(ROOT, "tools"))
 from hcs.datafile import quat_to_axis, segment_distance  # noqa: E402
 
 EXAMPLE = os.path.join(ROOT, "examples", "dem", "in.settle")
-
-DUMP = """
-compute q all property/atom quatw quati quatj quatk length
-dump d all custom 1 dump.settle id type x y z c_q[1] c_q[2] c_q[3] c_q[4] c_q[5] radius
-dump_modify d format float %.17g sort id
-run 0 post no
-"""
+PROFILE = os.path.join(ROOT, "tools", "dem_profile.py")
+D, L, RHO, KN, G = 0.008, 0.016, 2600.0, 1.0e4, 9.81
 
 
 def thermo(out):
@@ -38,44 +39,80 @@ def thermo(out):
     return cols, np.array(rows)
 
 
+def check_case(args, c, container):
+    name = f"in.settle.{container}"
+    out = run_lammps(args, open(EXAMPLE).read(), name=name,
+                     variables={"container": container, "prefix": f"settle_{container}"})
+    cols, t = thermo(out)
+    col = lambda k: t[:, cols.index(k)]
+    c.check(bool(np.all(np.isfinite(t))), f"{container}: thermo output finite")
+    ke = col("KinEng")
+    c.check(ke[-1] < 1e-4 * ke.max(),
+            f"{container}: kinetic energy at the end {ke[-1]:.2e} J < 1e-4 of its peak "
+            f"{ke.max():.3f} J")
+    m = RHO * (np.pi * (D / 2) ** 2 * L + 4.0 / 3.0 * np.pi * (D / 2) ** 3)
+    vmax = np.sqrt(2 * G * col("c_ztop")[0])
+    bound = vmax * np.sqrt(m / KN)
+    deepest = -col("c_zlow").min()
+    c.check(deepest < bound, f"{container}: deepest sinking into the floor while falling "
+                             f"{deepest * 1e3:.3f} mm (every 1000 steps) < v sqrt(m/k_n) = "
+                             f"{bound * 1e3:.3f} mm at v = {vmax:.2f} m/s")
+    wz, weight = col("v_wz")[-1], col("v_weight")[-1]
+    c.check(abs(wz / weight - 1.0) < 0.05,
+            f"{container}: the floor carries {wz:.3f} N of the weight {weight:.3f} N")
+    qzz = float(out.split("Q_zz")[1].split()[0])
+    c.check(qzz < -0.2, f"{container}: rods lie mostly flat: Q_zz = {qzz:.3f} (all flat: -0.5)")
+
+    d = read_dump(os.path.join(args.workdir, f"settle_{container}.final"))
+    x = np.stack([d["x"], d["y"], d["z"]], axis=1)
+    a = quat_to_axis(np.stack([d["quatw"], d["quati"], d["quatj"], d["quatk"]], axis=1))
+    seg = d["length"][:, None] * a
+    r = d["radius"]
+    ends = np.concatenate([x - 0.5 * seg, x + 0.5 * seg])
+    rr = np.concatenate([r, r])
+    beyond = -(ends[:, 2] - rr)                                  # below the floor
+    if container == "box":
+        beyond = np.maximum(beyond, np.abs(ends[:, 0]) + rr - 0.1)
+        beyond = np.maximum(beyond, np.abs(ends[:, 1]) + rr - 0.1)
+    else:
+        beyond = np.maximum(beyond, np.hypot(ends[:, 0], ends[:, 1]) + rr - 0.1)
+    worst = float(beyond.max())
+    sunk = float(np.mean((-(np.minimum(ends[:len(r), 2], ends[len(r):, 2]) - r)) > 1e-3))
+    c.check(worst < 1e-4, f"{container}: at rest no rod surface beyond a wall by more than "
+                          f"0.1 mm (largest {worst * 1e3:.4f} mm); rods sunk > 1 mm: "
+                          f"{100 * sunk:.0f} %")
+    gap_min = 0.0
+    for i in range(len(r)):
+        n = len(r)
+        dist = segment_distance(np.repeat((x[i] - 0.5 * seg[i])[None, :], n, 0),
+                                np.repeat(seg[i][None, :], n, 0), x - 0.5 * seg, seg)
+        gap = dist - (r[i] + r)
+        gap[i] = 1.0
+        gap_min = min(gap_min, float(gap.min()))
+    c.check(gap_min > -0.05 * D / 2, f"{container}: deepest overlap between rods at rest "
+                                     f"{-gap_min:.2e} m (< 5 % of r)")
+
+    prof = [f"settle_{container}.final"]
+    if container == "cylinder":
+        prof += ["--container", "cylinder", "--radius", "0.1"]
+    p = subprocess.run([sys.executable, PROFILE] + prof + ["-o", f"profile_{container}.png"],
+                       cwd=args.workdir, capture_output=True, text=True)
+    rows = [l.split() for l in p.stdout.splitlines()[1:] if l and l[0].isdigit()]
+    phi = [float(w[1]) for w in rows[:2]]
+    c.check(p.returncode == 0 and all(0.45 < v < 0.65 for v in phi) and
+            os.path.exists(os.path.join(args.workdir, f"profile_{container}.png")),
+            f"{container}: dem_profile.py: packing fraction of the two lowest slabs "
+            f"{', '.join(f'{v:.3f}' for v in phi)}")
+    print(p.stdout)
+
+
 def main():
     args = parse_args()
     c = Checker()
-    with open(EXAMPLE) as f:
-        script = f.read()
-    out = run_lammps(args, script + DUMP, name="in.settle")
-    cols, t = thermo(out)
-    ke = t[:, cols.index("KinEng")]
-    c.check(bool(np.all(np.isfinite(t))), "thermo output finite")
-    c.check(ke[-1] < 0.02 * ke.max(),
-            f"kinetic energy at the end {ke[-1]:.4f} J < 2 % of its peak {ke.max():.3f} J")
-    zcm = t[-1, cols.index("v_zcm")]
-    c.check(zcm < 0.005 + 2 * 0.008, f"centre of mass of the pile z = {zcm:.4f} m (floor top 0.005)")
-    qzz = float(out.split("Q_zz")[1].split()[0])
-    c.check(qzz < -0.15, f"rods lie mostly flat: Q_zz = {qzz:.3f} (all flat: -0.5)")
-
-    d = read_dump(os.path.join(args.workdir, "dump.settle"))
-    x = np.stack([d["x"], d["y"], d["z"]], axis=1)
-    a = quat_to_axis(np.stack([d["c_q[1]"], d["c_q[2]"], d["c_q[3]"], d["c_q[4]"]], axis=1))
-    seg = d["c_q[5]"][:, None] * a          # axis segment, from x - seg/2 to x + seg/2
-    r = d["radius"]
-    rod = d["type"] == 1
-    box = np.array([0.2, 0.2])
-    worst = 0.0
-    for i in np.where(rod)[0]:             # pairs with at least one rod
-        dx = x - x[i]
-        dx[:, :2] -= box * np.round(dx[:, :2] / box)
-        xj = x[i] + dx
-        n = len(x)
-        dist = segment_distance(np.repeat((x[i] - 0.5 * seg[i])[None, :], n, 0),
-                                np.repeat(seg[i][None, :], n, 0), xj - 0.5 * seg, seg)
-        gap = dist - (r[i] + r)
-        gap[i] = 1.0
-        worst = min(worst, float(gap.min()))
-    # rods still move (KE ~1 % of the peak): impacts at v ~ 0.3 m/s give v sqrt(m/k_n) ~ 1e-4 m
-    c.check(worst > -0.05 * 0.004, f"deepest overlap after settling {-worst:.2e} m (< 5 % of r)")
+    for container in ("box", "cylinder"):
+        check_case(args, c, container)
     c.finish()
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()

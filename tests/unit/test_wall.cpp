@@ -307,3 +307,32 @@ TEST(Wall, GoldenSectionFindsTheMinimum)
   golden_section_min(d, -0.5, 0.5, 1e-3 * 0.1, fmin);
   EXPECT_NEAR(fmin, 0.2, 0.5 * 1.0 / 1.2 * 1e-8 + 1e-15);    // 1/2 kappa tol^2
 }
+
+TEST(Wall, FixedWallsOfBothPlanesAndTheCylinder)
+{
+  // a vertical rod in a slit a little narrower than it: both planes push, with opposite forces
+  const double r = 0.004, l = 0.016, m = 2.8e-3;
+  const double z[3] = {0.0, 0.0, 1.0}, x[3] = {0.0, 0.0, 0.01};
+  const ContactRod ri = make_rod(x, z, l, r, m);
+  FixedWalls w{2, 1, 1, 0.01 - 0.5 * l - r + 1e-4, 0.01 + 0.5 * l + r - 2e-4, 0.0,
+               {0.0, 0.0, 0.0}, 0.0};
+  const ContactCoeffs c = contact_coeffs(KN, 1.0, 0.0, 0.0, 0.0);
+  ContactResult res[2];
+  int which[2];
+  ASSERT_EQ(fixed_wall_contacts(ri, w, c, settings(), nullptr, res, which), 2);
+  EXPECT_EQ(which[0], 0);
+  EXPECT_EQ(which[1], 1);
+  EXPECT_NEAR(res[0].cf.f[2], KN * 1e-4, 1e-9);
+  EXPECT_NEAR(res[1].cf.f[2], -KN * 2e-4, 1e-9);
+  // only the upper plane
+  w.has_lo = 0;
+  ASSERT_EQ(fixed_wall_contacts(ri, w, c, settings(), nullptr, res, which), 1);
+  EXPECT_EQ(which[0], 1);
+  // the z cylinder: the rod at x = R - r + 1e-4 touches it with 1e-4, pushed towards -x
+  FixedWalls cyl{WALL_ZCYLINDER, 0, 0, 0.0, 0.0, 0.05, {0.0, 0.0, 0.0}, 0.0};
+  const double xc[3] = {0.05 - r + 1e-4, 0.0, 0.0};
+  double shear[3] = {0.0, 0.0, 0.0};
+  ASSERT_EQ(fixed_wall_contacts(make_rod(xc, z, l, r, m), cyl, c, settings(), shear, res, which),
+            1);
+  EXPECT_NEAR(res[0].cf.f[0], -KN * 1e-4, 1e-9);
+}
