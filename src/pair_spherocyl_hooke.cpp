@@ -684,7 +684,7 @@ void PairSpherocylHooke::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++) {
     const ContactCoeffs &c = coeffs[i][i];
-    fmt::print(fp, "{} kn {:.17g} en {:.17g} kt {:.17g} gammat {:.17g} mu {:.17g}\n", i, c.kn,
+    utils::print(fp, "{} kn {:.17g} en {:.17g} kt {:.17g} gammat {:.17g} mu {:.17g}\n", i, c.kn,
                c.en, c.kt, c.gammat, c.mu);
   }
 }
@@ -694,7 +694,7 @@ void PairSpherocylHooke::write_data_all(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       const ContactCoeffs &c = coeffs[i][j];
-      fmt::print(fp, "{} {} kn {:.17g} en {:.17g} kt {:.17g} gammat {:.17g} mu {:.17g}\n", i, j,
+      utils::print(fp, "{} {} kn {:.17g} en {:.17g} kt {:.17g} gammat {:.17g} mu {:.17g}\n", i, j,
                  c.kn, c.en, c.kt, c.gammat, c.mu);
     }
 }

@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 # ctest-label: kokkos
-"""fix wall/spherocyl/kk against the CPU fix: 120 rods fall onto a wiggling floor between two
+"""fix wall/spherocyl/kk against the CPU fix: 60 rods fall onto a wiggling floor between two
 side planes (damping effective) or inside a turning z cylinder, with friction between the
 rods and on the walls (tangential springs on the device), frictionless too. After 600 steps
 every atom's position (relative to the box), velocity, angular velocity and quaternion
-(relative to its own magnitude) must agree to 1e-9, and the forces on the walls (f_ID) to
-1e-9 of their scale. With an mpirun, the /kk run on 2 ranks too (the springs move between the
-ranks in the device exchange) against the CPU run on 1."""
+(relative to its own magnitude) must agree to 1e-9, the forces on the walls (f_ID, every 20
+steps) to 1e-9 of their scale, the contact counts exactly. With an mpirun, the /kk run on 2
+ranks too, and rods that touch only the walls on 4 ranks for 3000 steps (to 1e-12): the
+springs move between the ranks in the device exchange (-pk kokkos comm device sort device,
+which a GPU run uses by default) and in the host exchange (comm no, the default here)."""
 import argparse
 import os
 import subprocess
@@ -30,6 +32,15 @@ def compare(workdir, a, b):
         floor = 1e-3 * np.sqrt(np.mean(mag ** 2))
         err[name] = d / np.maximum(mag, floor)
     return {k: float(v.max()) for k, v in err.items()}
+
+
+def crossings(workdir, start, end):
+    """rods whose x or y changed sign: they moved to another rank of a 2 x 2 grid"""
+    import numpy as np
+    a = np.loadtxt(os.path.join(workdir, start), skiprows=9)
+    b, _ = kc.read_dump(os.path.join(workdir, end))
+    return int(np.sum((np.sign(a[:, 1]) != np.sign(b[:, 1])) |
+                      (np.sign(a[:, 2]) != np.sign(b[:, 2]))))
 
 
 def wall_forces(workdir, log):
@@ -60,23 +71,36 @@ def main():
     import numpy as np
     # two host threads where there is no GPU: the rods of one thread's loop touch the walls
     kk = [('2' if w == '1' and kk[k - 1] == 't' else w) for k, w in enumerate(kk)]
-    pk = ['-pk', 'kokkos', 'neigh', 'half', 'newton', 'off']
+    pk_device = ['-pk', 'kokkos', 'neigh', 'half', 'newton', 'off', 'comm', 'device', 'sort',
+                 'device']
+    pk_host = ['-pk', 'kokkos', 'neigh', 'half', 'newton', 'off', 'comm', 'no', 'sort', 'no']
 
     ok = True
-    cases = (('plane', {'wall': 'plane'}), ('cylinder', {'wall': 'cylinder'}),
-             ('frictionless', {'wall': 'plane', 'kt': 0.0, 'mu': 0.0}))
-    for case, extra in cases:
+    # (name, input variables, rank counts of the /kk runs, tolerance)
+    cases = (('plane', {'wall': 'plane'}, (1, 2), a.tol),
+             ('cylinder', {'wall': 'cylinder'}, (1, 2), a.tol),
+             ('frictionless', {'wall': 'plane', 'kt': 0.0, 'mu': 0.0}, (1,), a.tol),
+             # rods on their own, only the walls' forces: the same per-atom arithmetic, so
+             # rounding alone; 3000 steps of sliding and rolling across the rank boundaries
+             ('sliding', {'wall': 'plane', 'pair': 'no', 'steps': 3000}, (1, 4), 1e-12),
+             # the same through the host (classic) exchange, the default of host builds
+             ('sliding-host', {'wall': 'plane', 'pair': 'no', 'steps': 3000}, (4,), 1e-12))
+    for case, extra, ranks, tol in cases:
+        pk = pk_host if case.endswith('-host') else pk_device
         base = {'steps': a.steps, **extra}
-        kc.run(a.lmp, INPUT, a.workdir, f'log.cpu.{case}', variables={**base, 'out': f'dump.cpu.{case}'})
-        runs = [('1 rank', f'dump.kk.{case}', f'log.kk.{case}', 1)]
-        if a.mpirun and case != 'frictionless':
-            runs.append(('2 ranks', f'dump.kk2.{case}', f'log.kk2.{case}', 2))
+        kc.run(a.lmp, INPUT, a.workdir, f'log.cpu.{case}',
+               variables={**base, 'out': f'dump.cpu.{case}', 'start': f'start.{case}'})
+        runs = [(f'{n} rank' + ('s' if n > 1 else ''), f'dump.kk{n}.{case}', f'log.kk{n}.{case}', n)
+                for n in ranks if n == 1 or a.mpirun]
+        crossed = crossings(a.workdir, f'start.{case}', f'dump.cpu.{case}')
         for label, dump, log, nprocs in runs:
             v = {**base, 'out': dump}
             if nprocs == 1:
                 kc.run(a.lmp, INPUT, a.workdir, log, extra=kk + pk, variables=v)
             else:
-                run_mpi(a, kk + pk, log, v, nprocs)
+                # one thread per rank: several threaded ranks on few cores spin for ever
+                kk1 = [('1' if w == '2' and kk[k - 1] == 't' else w) for k, w in enumerate(kk)]
+                run_mpi(a, kk1 + pk, log, v, nprocs)
             err = compare(a.workdir, f'dump.cpu.{case}', dump)
             fc = np.array(wall_forces(a.workdir, f'log.cpu.{case}'))
             fk = np.array(wall_forces(a.workdir, log))
@@ -84,15 +108,17 @@ def main():
             scale = np.abs(fc[:, force_cols]).max()
             ferr = float(np.abs(fk[:, force_cols] - fc[:, force_cols]).max() / scale)
             same_contacts = bool((fk[:, [3, 7]] == fc[:, [3, 7]]).all())
-            contacts = int(fc[-1, 3] + fc[-1, 7])
+            floor, side = int(fc[:, 3].sum()), int(fc[:, 7].sum())
             worst = max(max(err.values()), ferr)
-            print(f'{case:12s} /kk {label}: N=120 max per-atom relative difference '
+            print(f'{case:12s} /kk {label}: {crossed} of 60 rods moved across x = 0 or y = 0; '
+                  f'max per-atom relative difference '
                   + ' '.join(f'{k}={v:.2e}' for k, v in err.items())
-                  + f'; wall forces {ferr:.2e} of {scale:.3g} N; {contacts} wall contacts at '
-                  f'the end, contact counts {"equal" if same_contacts else "DIFFER"}')
-            if not (worst < a.tol and same_contacts and contacts > 10):
+                  + f'; wall forces {ferr:.2e} of {scale:.3g} N; contacts (summed over the '
+                  f'thermo steps) floor {floor}, side {side}, '
+                  f'{"equal" if same_contacts else "DIFFERENT"} on /kk')
+            if not (worst < tol and same_contacts and floor > 50 and side > 0):
                 ok = False
-                print(f'FAIL: {case} {label}: {worst:.3e} (tolerance {a.tol})')
+                print(f'FAIL: {case} {label}: {worst:.3e} (tolerance {tol})')
     return 0 if ok else 1
 
 
