@@ -82,6 +82,7 @@ FixWallSpherocyl::FixWallSpherocyl(LAMMPS *lmp, int narg, char **arg) :
   extvector = 1;
   global_freq = 1;
   dynamic_group_allow = 1;
+  restart_global = 1;    // the time origin of wiggle
   time_origin = update->ntimestep;
 }
 
@@ -537,6 +538,25 @@ double FixWallSpherocyl::compute_vector(int n)
 {
   reduce_sums();
   return sums_all[n];
+}
+
+/* ----------------------------------------------------------------------
+   global restart data: the time origin of wiggle, so that a restarted wall keeps its phase
+------------------------------------------------------------------------- */
+
+void FixWallSpherocyl::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const double list[1] = {static_cast<double>(time_origin)};
+  const int size = sizeof(list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), 1, fp);
+}
+
+void FixWallSpherocyl::restart(char *buf)
+{
+  const auto *list = reinterpret_cast<double *>(buf);
+  time_origin = static_cast<bigint>(list[0]);
 }
 
 /* ----------------------------------------------------------------------

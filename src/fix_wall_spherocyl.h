@@ -35,6 +35,8 @@ class FixWallSpherocyl : public Fix {
   double compute_scalar() override;
   double compute_vector(int) override;
   void reset_dt() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
   double memory_usage() override;
   void grow_arrays(int) override;

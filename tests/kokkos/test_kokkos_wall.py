@@ -34,6 +34,44 @@ def compare(workdir, a, b):
     return {k: float(v.max()) for k, v in err.items()}
 
 
+# a restart of the /kk run: the same run continued, and continued after read_restart
+RESTART_WRITE = """include in.kk_walls
+write_restart walls.restart
+run 700
+write_dump all custom dump.restart.a id x y z vx vy vz modify format float %20.15g sort id
+"""
+RESTART_READ = """units si
+atom_style spherocyl
+atom_modify map array
+read_restart walls.restart
+comm_modify vel yes
+neighbor 0.001 bin
+fix grav all gravity 9.81 vector 0 0 -1
+fix integ all nve/fincham
+variable coef string "kn 1e4 en 0.5 kt 3e3 mu 0.4"
+fix w all wall/spherocyl ${coef} zplane 0 NULL wiggle z 0.0005 0.02
+fix s all wall/spherocyl ${coef} xplane -0.05 0.05 damping effective
+timestep 2e-5
+run 700
+write_dump all custom dump.restart.b id x y z vx vy vz modify format float %20.15g sort id
+"""
+
+
+def restart_check(a, kk, pk):
+    """the springs on the device go into the restart file and come back: bit for bit"""
+    for name, text in (('in.restart.write', RESTART_WRITE), ('in.restart.read', RESTART_READ)):
+        with open(os.path.join(a.workdir, name), 'w') as f:
+            f.write(text)
+    kc.run(a.lmp, 'in.restart.write', a.workdir, 'log.restart.write', extra=kk + pk,
+           variables={'pair': 'no', 'steps': 700})
+    kc.run(a.lmp, 'in.restart.read', a.workdir, 'log.restart.read', extra=kk + pk)
+    same = open(os.path.join(a.workdir, 'dump.restart.a')).read() == \
+        open(os.path.join(a.workdir, 'dump.restart.b')).read()
+    print(f'restart      /kk: 700 steps after read_restart '
+          f'{"identical to" if same else "DIFFERENT from"} the continued run')
+    return same
+
+
 def crossings(workdir, start, end):
     """rods whose x or y changed sign: they moved to another rank of a 2 x 2 grid"""
     import numpy as np
@@ -119,6 +157,7 @@ def main():
             if not (worst < tol and same_contacts and floor > 50 and side > 0):
                 ok = False
                 print(f'FAIL: {case} {label}: {worst:.3e} (tolerance {tol})')
+    ok = restart_check(a, kk, pk_device) and ok
     return 0 if ok else 1
 
 

@@ -1,8 +1,9 @@
 // ctest-label: restart
-// The tangential springs of fix wall/spherocyl (per-atom data, one per wall) go through
-// write_restart / read_restart: rods sliding and rolling on a floor and against side walls
-// with friction continue after a restart bit for bit as in the run that wrote it, and a
-// restart whose fix has another ID starts the springs from zero. (A run split in two is not
+// The tangential springs of fix wall/spherocyl (per-atom data, one per wall) and the time
+// origin of wiggle go through write_restart / read_restart: rods sliding and rolling on a
+// wiggling floor and against side walls with friction continue after a restart bit for bit as
+// in the run that wrote it, and a restart whose fix has another ID starts the springs from
+// zero (and the wiggle from its own definition). (A run split in two is not
 // bit for bit the single run: the setup of the second recomputes the damping forces from the
 // full-step velocities, as for any velocity-dependent force in LAMMPS.)
 #include "lammps_fixture.h"
@@ -30,7 +31,7 @@ void pile(Lammps &l)
           "velocity all set 0.3 0.1 -0.2", "pair_style spherocyl/hooke",
           "pair_coeff * * kn 1e4 en 0.5 kt 3e3 mu 0.4", "neighbor 0.002 bin",
           "fix grav all gravity 9.81 vector 0 0 -1", "fix integ all nve/fincham",
-          std::string("fix floor all ") + WALLS + " zplane 0 NULL",
+          std::string("fix floor all ") + WALLS + " zplane 0 NULL wiggle z 0.0002 0.05",
           std::string("fix sides all ") + WALLS + " xplane 0 0.1", "timestep 3e-5"});
 }
 
@@ -38,7 +39,7 @@ void reopen(Lammps &l, const std::string &file, const std::string &floor_id)
 {
   l.cmds({"read_restart " + file, "comm_modify vel yes", "neighbor 0.002 bin",
           "fix grav all gravity 9.81 vector 0 0 -1", "fix integ all nve/fincham",
-          "fix " + floor_id + " all " + WALLS + " zplane 0 NULL",
+          "fix " + floor_id + " all " + WALLS + " zplane 0 NULL wiggle z 0.0002 0.05",
           std::string("fix sides all ") + WALLS + " xplane 0 0.1", "timestep 3e-5"});
 }
 
@@ -74,7 +75,7 @@ TEST(FixWallSpherocylRestart, RestartedRunEqualsTheContinuedRun)
   c.cmd("run 3000");
   EXPECT_EQ(max_diff(a, c), 0.0);
 
-  // the springs mattered: with another fix ID they start from zero
+  // the springs and the phase mattered: with another fix ID they start anew
   Lammps e;
   reopen(e, file, "other");
   e.cmd("run 3000");
