@@ -416,8 +416,18 @@ void FixWallSpherocyl::region_walls()
     const double ds = n > 0 ? 2.0 * h / n : 0.0;
     const double cutoff = r + 0.5 * ds;
 
-    // every face near the axis, with its closest sample
+    // a centre inside a simple region (not a union or intersection, whose faces hide one
+    // another) and farther than h + r from every face: the whole rod is farther than r (one
+    // query instead of n + 1)
     hits.clear();
+    touching.clear();
+    if (h > 0.0 && region->nregion == 1 && region->match(ri.x[0], ri.x[1], ri.x[2]) &&
+        region->surface(ri.x[0], ri.x[1], ri.x[2], h + r) == 0) {
+      if (use_history) region_keep_springs(i);
+      continue;
+    }
+
+    // every face near the axis, with its closest sample
     auto probe = [&](double s, double cut, int only_wall) {
       const double p[3] = {ri.x[0] + s * ri.axis[0], ri.x[1] + s * ri.axis[1],
                            ri.x[2] + s * ri.axis[2]};
@@ -452,7 +462,6 @@ void FixWallSpherocyl::region_walls()
       }
     }
 
-    touching.clear();
     for (const auto &hit : hits)
       if (hit.d < r && hit.d > 0.0) touching.push_back(hit.iwall);
     if (use_history) region_keep_springs(i);

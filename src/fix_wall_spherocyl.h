@@ -50,8 +50,9 @@ class FixWallSpherocyl : public Fix {
   int maxsize_restart() override;
 
   enum { XPLANE = 0, YPLANE = 1, ZPLANE = 2, ZCYLINDER, REGION };
-  // what post_force sums over the contacts: force of the rods on the walls (total, lower and
-  // upper plane), contacts, spring energy; the global vector is the first NVECTOR_PLANES
+  // what post_force sums over the contacts: force of the rods on the walls (total), contacts,
+  // force on the lower and the upper plane, spring energy; the global vector is the first 10
+  // of them (planes) or the first 4
   static constexpr int NSUM = 11;
   static constexpr int SUM_CONTACTS = 3, SUM_LO = 4, SUM_HI = 7, SUM_ENERGY = 10;
 
