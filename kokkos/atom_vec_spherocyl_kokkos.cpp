@@ -318,6 +318,40 @@ void AtomVecSpherocylKokkos::sort_kokkos(Kokkos::BinSort<KeyViewType, BinOp> &So
 }
 
 /* ----------------------------------------------------------------------
+   classic (host) forward comm: our fields go through the host copies
+------------------------------------------------------------------------- */
+
+static constexpr spherocyl_mask_t FORWARD_FIELDS = X_MASK | SPHEROCYL_QUAT_MASK;
+static constexpr spherocyl_mask_t FORWARD_VEL_FIELDS = FORWARD_FIELDS | V_MASK | OMEGA_MASK;
+
+int AtomVecSpherocylKokkos::pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
+{
+  atomKK->sync(Host, FORWARD_FIELDS);
+  return AtomVecSpherocyl::pack_comm(n, list, buf, pbc_flag, pbc);
+}
+
+int AtomVecSpherocylKokkos::pack_comm_vel(int n, int *list, double *buf, int pbc_flag, int *pbc)
+{
+  atomKK->sync(Host, FORWARD_VEL_FIELDS);
+  return AtomVecSpherocyl::pack_comm_vel(n, list, buf, pbc_flag, pbc);
+}
+
+// the whole arrays are marked: the owned rows must be current on the host too
+void AtomVecSpherocylKokkos::unpack_comm(int n, int first, double *buf)
+{
+  atomKK->sync(Host, FORWARD_FIELDS);
+  AtomVecSpherocyl::unpack_comm(n, first, buf);
+  atomKK->modified(Host, FORWARD_FIELDS);
+}
+
+void AtomVecSpherocylKokkos::unpack_comm_vel(int n, int first, double *buf)
+{
+  atomKK->sync(Host, FORWARD_VEL_FIELDS);
+  AtomVecSpherocyl::unpack_comm_vel(n, first, buf);
+  atomKK->modified(Host, FORWARD_VEL_FIELDS);
+}
+
+/* ----------------------------------------------------------------------
    host/device coherence of each field, by mask
 ------------------------------------------------------------------------- */
 
@@ -394,7 +428,7 @@ void AtomVecSpherocylKokkos::pack_extra(int n, const DAT::tdual_int_1d &list,
 {
   const spherocyl_mask_t m =
       what == EXCHANGE ? SPHEROCYL_ALL_MASK : SPHEROCYL_QUAT_MASK | SPHEROCYL_SHAPE_MASK;
-  sync(space_of<DeviceType>(), m);
+  atomKK->sync(space_of<DeviceType>(), m);
   const ExtraViews<DeviceType> a(this);
   const auto b = rows_of<DeviceType>(buf, ncol);
   const auto l = list.template view<DeviceType>();
@@ -409,20 +443,20 @@ void AtomVecSpherocylKokkos::unpack_extra(int n, int first, const tdual_comm_buf
 {
   const spherocyl_mask_t m =
       what == COMM ? SPHEROCYL_QUAT_MASK : SPHEROCYL_QUAT_MASK | SPHEROCYL_SHAPE_MASK;
-  sync(space_of<DeviceType>(), m);
+  atomKK->sync(space_of<DeviceType>(), m);
   const ExtraViews<DeviceType> a(this);
   const auto b = rows_of<DeviceType>(buf, ncol);
   Kokkos::parallel_for(
       Kokkos::RangePolicy<DeviceType>(0, n),
       KOKKOS_LAMBDA(const int &i) { a.unpack(b, i, offset, i + first, what); });
-  modified(space_of<DeviceType>(), m);
+  atomKK->modified(space_of<DeviceType>(), m);
 }
 
 // one proc, one swap: ghost i + first is a copy of atom list(i)
 template <class DeviceType>
 void AtomVecSpherocylKokkos::copy_extra_self(int n, const DAT::tdual_int_1d &list, int first)
 {
-  sync(space_of<DeviceType>(), SPHEROCYL_QUAT_MASK);
+  atomKK->sync(space_of<DeviceType>(), SPHEROCYL_QUAT_MASK);
   const auto quat = k_quat.template view<DeviceType>();
   const auto l = list.template view<DeviceType>();
   Kokkos::parallel_for(
@@ -430,7 +464,7 @@ void AtomVecSpherocylKokkos::copy_extra_self(int n, const DAT::tdual_int_1d &lis
         const int j = l(i);
         for (int k = 0; k < 4; k++) quat(i + first, k) = quat(j, k);
       });
-  modified(space_of<DeviceType>(), SPHEROCYL_QUAT_MASK);
+  atomKK->modified(space_of<DeviceType>(), SPHEROCYL_QUAT_MASK);
 }
 
 // the atoms that leave go into the buffer; the last local atoms fill their holes
@@ -439,7 +473,7 @@ void AtomVecSpherocylKokkos::pack_exchange_extra(int nsend, const tdual_comm_buf
                                                  int offset, const DAT::tdual_int_1d &sendlist,
                                                  const DAT::tdual_int_1d &copylist)
 {
-  sync(space_of<DeviceType>(), SPHEROCYL_ALL_MASK);
+  atomKK->sync(space_of<DeviceType>(), SPHEROCYL_ALL_MASK);
   const ExtraViews<DeviceType> a(this);
   const auto b = rows_of<DeviceType>(buf, ncol);
   const auto send = sendlist.template view<DeviceType>();
@@ -451,7 +485,7 @@ void AtomVecSpherocylKokkos::pack_exchange_extra(int nsend, const tdual_comm_buf
         const int j = copy(m);
         if (j > -1) a.copy(i, j);
       });
-  modified(space_of<DeviceType>(), SPHEROCYL_ALL_MASK);
+  atomKK->modified(space_of<DeviceType>(), SPHEROCYL_ALL_MASK);
 }
 
 template <class DeviceType>
@@ -459,7 +493,7 @@ void AtomVecSpherocylKokkos::unpack_exchange_extra(int nrecv, const tdual_comm_b
                                                    int ncol, int offset,
                                                    const DAT::tdual_int_1d &indices)
 {
-  sync(space_of<DeviceType>(), SPHEROCYL_ALL_MASK);
+  atomKK->sync(space_of<DeviceType>(), SPHEROCYL_ALL_MASK);
   const ExtraViews<DeviceType> a(this);
   const auto b = rows_of<DeviceType>(buf, ncol);
   const auto idx = indices.template view<DeviceType>();
@@ -468,7 +502,7 @@ void AtomVecSpherocylKokkos::unpack_exchange_extra(int nrecv, const tdual_comm_b
         const int i = idx(m);
         if (i > -1) a.unpack(b, m, offset, i, EXCHANGE);
       });
-  modified(space_of<DeviceType>(), SPHEROCYL_ALL_MASK);
+  atomKK->modified(space_of<DeviceType>(), SPHEROCYL_ALL_MASK);
 }
 
 #if SPHEROCYL_KOKKOS_API >= 2
@@ -532,7 +566,7 @@ void AtomVecSpherocylKokkos::pack_comm_self_bonus_kokkos(const int &n,
 template <class D>
 void AtomVecSpherocylKokkos::copy_extra_self_fused(int n, const DAT::tdual_int_2d_lr &list, const DAT::tdual_int_1d &sendnum_scan, const DAT::tdual_int_1d &firstrecv, const DAT::tdual_int_1d &g2l)
 {
-  sync(space_of<D>(), SPHEROCYL_QUAT_MASK);
+  atomKK->sync(space_of<D>(), SPHEROCYL_QUAT_MASK);
   const auto quat = k_quat.template view<D>();
   const auto l = list.template view<D>();
   const auto scan = sendnum_scan.template view<D>();
@@ -548,7 +582,7 @@ void AtomVecSpherocylKokkos::copy_extra_self_fused(int n, const DAT::tdual_int_2
         if (j >= nlocal) j = g(j - nlocal);
         for (int k = 0; k < 4; k++) quat(i + first(iswap), k) = quat(j, k);
       });
-  modified(space_of<D>(), SPHEROCYL_QUAT_MASK);
+  atomKK->modified(space_of<D>(), SPHEROCYL_QUAT_MASK);
 }
 
 // one proc, all swaps in one launch (CommKokkos::forward_comm_device)
@@ -791,7 +825,7 @@ void AtomVecSpherocylKokkos::comm_self_fused_on(int n, const DAT::tdual_int_2d &
   const X_FLOAT xprd = domain->xprd, yprd = domain->yprd, zprd = domain->zprd;
   const X_FLOAT xy = domain->xy, xz = domain->xz, yz = domain->yz;
   atomKK->sync(space_of<D>(), X_MASK);
-  sync(space_of<D>(), SPHEROCYL_QUAT_MASK);
+  atomKK->sync(space_of<D>(), SPHEROCYL_QUAT_MASK);
   const StandardViews<D> a(atomKK);
   const auto quat = k_quat.template view<D>();
   const auto l = list.template view<D>();
@@ -821,7 +855,7 @@ void AtomVecSpherocylKokkos::comm_self_fused_on(int n, const DAT::tdual_int_2d &
         for (int k = 0; k < 4; k++) quat(i + nf, k) = quat(j, k);
       });
   atomKK->modified(space_of<D>(), X_MASK);
-  modified(space_of<D>(), SPHEROCYL_QUAT_MASK);
+  atomKK->modified(space_of<D>(), SPHEROCYL_QUAT_MASK);
 }
 
 // one proc, all swaps in one launch (CommKokkos::forward_comm_device, no ghost velocities)

@@ -39,6 +39,14 @@ class AtomVecSpherocylKokkos : public AtomVecKokkos, public AtomVecSpherocyl {
   void sync(ExecutionSpace space, spherocyl_mask_t mask) override;
   void modified(ExecutionSpace space, spherocyl_mask_t mask) override;
 
+  // LAMMPS's classic forward comm (comm no, and what KOKKOS switches to for several ranks
+  // without GPU-aware MPI) syncs only x and v around the host packing: these bring the
+  // quaternion (and omega) to the host before packing and mark the ghosts' values after
+  int pack_comm(int, int *, double *, int, int *) override;
+  int pack_comm_vel(int, int *, double *, int, int *) override;
+  void unpack_comm(int, int, double *) override;
+  void unpack_comm_vel(int, int, double *) override;
+
 #if SPHEROCYL_KOKKOS_API >= 2
   void sync_pinned(ExecutionSpace space, uint64_t mask, int async_flag = 0) override;
   void set_size_exchange() override;

@@ -168,8 +168,11 @@ template <class DeviceType> void FixWallSpherocylKokkos<DeviceType>::local_sums(
 template <class DeviceType> void FixWallSpherocylKokkos<DeviceType>::grow_arrays(int nmax)
 {
   if (!use_history) return;
+  // the resize copies on the side it calls newer and marks that side modified (the device when
+  // both are equal): bring the host up to date again before the host side is marked
   k_history.sync_host();
   memoryKK->grow_kokkos(k_history, history, nmax, nhist, "wall/spherocyl/kk:history");
+  k_history.sync_host();
   k_history.modify_host();
 }
 
