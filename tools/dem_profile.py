@@ -140,7 +140,11 @@ def main():
         with open(a.csv, "w") as f:
             f.write("\n".join(l.replace(" ", ",") for l in lines) + "\n")
     if a.output:
-        import matplotlib
+        try:
+            import matplotlib
+        except ImportError:  # the table above is the result; the plot is optional
+            print(f"matplotlib not available: {a.output} not written", file=sys.stderr)
+            return
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         zs = np.array([r[0] for r in rows])

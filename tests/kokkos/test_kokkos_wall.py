@@ -6,7 +6,9 @@ rods and on the walls (tangential springs on the device), frictionless too. Afte
 every atom's position (relative to the box), velocity, angular velocity and quaternion
 (relative to its own magnitude) must agree to 1e-9, the forces on the walls (f_ID, every 20
 steps) to 1e-9 of their scale, the contact counts exactly. With an mpirun, the /kk run on 2
-ranks too, and rods that touch only the walls on 4 ranks for 3000 steps (to 1e-12): the
+ranks too, and rods that touch only the walls on 4 ranks for 3000 steps (to 1e-9: 3000 steps
+of sliding friction amplify the rounding differences of the GPU's fused multiply-adds, to
+1.7e-11 on an H200): the
 springs move between the ranks in the device exchange (-pk kokkos comm device sort device,
 which a GPU run uses by default) and in the host exchange (comm no, the default here)."""
 import os
@@ -122,9 +124,9 @@ def main():
              ('frictionless', {'wall': 'plane', 'kt': 0.0, 'mu': 0.0}, (1,), a.tol),
              # rods on their own, only the walls' forces: the same per-atom arithmetic, so
              # rounding alone; 3000 steps of sliding and rolling across the rank boundaries
-             ('sliding', {'wall': 'plane', 'pair': 'no', 'steps': 3000}, (1, 4), 1e-12),
+             ('sliding', {'wall': 'plane', 'pair': 'no', 'steps': 3000}, (1, 4), 1e-9),
              # the same through the host (classic) exchange, the default of host builds
-             ('sliding-host', {'wall': 'plane', 'pair': 'no', 'steps': 3000}, (4,), 1e-12))
+             ('sliding-host', {'wall': 'plane', 'pair': 'no', 'steps': 3000}, (4,), 1e-9))
     for case, extra, ranks, tol in cases:
         pk = pk_host if case.endswith('-host') else pk_device
         base = {'steps': a.steps, **extra}

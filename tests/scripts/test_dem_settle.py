@@ -15,6 +15,12 @@ import sys
 
 import numpy as np
 
+try:  # the profile plot needs matplotlib; the sid CI root has none
+    import matplotlib  # noqa: F401
+    HAVE_MPL = True
+except ImportError:
+    HAVE_MPL = False
+
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 import spherocyl_testlib as tl  # noqa: E402
 from hcs.datafile import quat_to_axis, segment_distance  # noqa: E402
@@ -89,8 +95,9 @@ def check_case(args, c, container):
                        cwd=args.workdir, capture_output=True, text=True)
     rows = [l.split() for l in p.stdout.splitlines()[1:] if l and l[0].isdigit()]
     phi = [float(w[1]) for w in rows[:2]]
+    png = os.path.join(args.workdir, f"profile_{container}.png")
     c.check(p.returncode == 0 and all(0.45 < v < 0.65 for v in phi) and
-            os.path.exists(os.path.join(args.workdir, f"profile_{container}.png")),
+            (os.path.exists(png) or not HAVE_MPL),
             f"{container}: dem_profile.py: packing fraction of the two lowest slabs "
             f"{', '.join(f'{v:.3f}' for v in phi)}")
     print(p.stdout)
