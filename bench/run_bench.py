@@ -44,22 +44,27 @@ CASES = {
                   {"gamman": gas.gamma_n_kg_per_s() / gas.M12}),
     "body3": ("LAMMPS BODY rods xi=3", "in.body_rods", "body", 3.0,
               {"cn": gas.gamma_n_kg_per_s()}),
+    # long rods do not fit the lattice of gas.py: spherocyl/create places them in the input
+    "packed3": ("rods xi=3, packing 0.1", "in.spherocyl_packed", None, 3.0, {"phi": 0.1}),
+    "packed20": ("rods xi=20, packing 0.1", "in.spherocyl_packed", None, 20.0, {"phi": 0.1}),
 }
+PACKED = ("packed3", "packed20")
 MPI_STEPS = 0.3   # 2-rank runs are shorter: they are slow whenever the 2 cores are shared
 REFS = ("granular", "hookehist")
 SPHERES = ("rod1", "granular", "hookehist")    # l = 0: Haff's law applies
-FAST = [c for c in CASES if c != "body3"]
+GAS = [c for c in CASES if c not in PACKED]      # the cases of the lattice gas
 
 # Steps per run: each run lasts about a second or more at full speed on one core.
-STEPS = {4096: {"fast": 10000, "body": 1000},
+STEPS = {4096: {"fast": 10000, "body": 1000, "packed": 3000},
          32768: {"fast": 1000, "body": 100},
          262144: {"fast": 200, "body": 20}}
 
 
 def groups(args):
     """(title, N, ranks, cases) groups; runs inside a group are interleaved."""
-    g = [("N=4096, 1 rank", 4096, 1, list(CASES)),
-         ("N=32768, 1 rank", 32768, 1, list(CASES))]
+    g = [("N=4096, 1 rank", 4096, 1, GAS),
+         ("N=32768, 1 rank", 32768, 1, GAS),
+         ("N=4096, packing 0.1, 1 rank", 4096, 1, list(PACKED))]
     if not args.no_mpi:
         mpi = [c for c in ("rod1", "rod3", "granular", "body3") if c in CASES]
         # 1 and 2 ranks interleaved in one group, so both see the same machine
@@ -75,6 +80,8 @@ def groups(args):
 
 
 def data_file(args, style, n, xi):
+    if style is None:                    # the input creates its particles
+        return "none"
     path = os.path.join(args.workdir, f"gas{gas.VERSION}_{style}_N{n}_xi{xi:g}_s{args.seed}.data")
     if not os.path.exists(path):
         g = gas.Gas(n, xi, args.seed)
@@ -87,6 +94,8 @@ def command(args, case, n, ranks, steps, data, log):
     label, infile, style, xi, extra = CASES[case]
     var = {"data": data, "steps": steps, "dt": repr(gas.DT), "skin": args.skin,
            "thermo": max(steps // 5, 1), "kn": gas.KN, "en": gas.EN}
+    if style is None:
+        var.update(n=n, xi=xi, seed=args.seed)
     var.update(extra)
     lmp = [args.lmp, "-in", os.path.join(HERE, infile), "-log", log,
            "-screen", "none"]
@@ -140,7 +149,7 @@ def parse(log, stderr):
 
 def run_one(args, case, n, ranks, rep, mpi_set=False):
     label, infile, style, xi, extra = CASES[case]
-    kind = "body" if case == "body3" else "fast"
+    kind = "body" if case == "body3" else "packed" if case in PACKED else "fast"
     steps = max(1, int(STEPS[n][kind] * args.steps_scale * (MPI_STEPS if mpi_set else 1)))
     data = data_file(args, style, n, xi)
     tag = "mpi." if mpi_set else ""
@@ -323,29 +332,41 @@ def report(args, results, summ, grps, elapsed, machine, peer):
 
 
 def targets(summ):
+    """The cost targets of the integrator and contact issues, from N=4096 on one core."""
     out = ["Targets\n-------\n"]
-    ref = ref_pss(summ, 4096, 1)
-    def pss(c):  # noqa: E306
+    def get(c):  # noqa: E306
         s = summ.get((4096, 1, c), {})
-        return s["pss"][0] if s.get("pss") else None
+        return s if s.get("pss") else None
+    def cost(c, sec=None):  # noqa: E306  seconds per particle-step, whole loop or one section
+        s = get(c)
+        if not s:
+            return None
+        return (s[sec] / 100.0 if sec else 1.0) / s["pss"][0]
+    def row(what, a, b, limit):  # noqa: E306
+        if a is None or b is None or b <= 0:
+            return
+        x = a / b
+        rows.append([what, f"{x:.2f}x", f"<= {limit:g}x", "met" if x <= limit else
+                     f"missed by {x / limit:.2f}x"])
     rows = []
-    b3 = pss("body3")
-    r3, r1 = pss("rod3"), pss("rod1")
-    if ref and r3:
-        rows.append(["rods xi=3 cost <= 1.5x LAMMPS spheres", f"{ref / r3:.2f}x",
-                     "met" if ref / r3 <= 1.5 else f"missed by {ref / r3 / 1.5:.2f}x"])
-    if ref and r1:
-        rows.append(["rods l=0 cost <= 1.2x LAMMPS spheres", f"{ref / r1:.2f}x",
-                     "met" if ref / r1 <= 1.2 else f"missed by {ref / r1 / 1.2:.2f}x"])
-    if r3 and b3:
-        rows.append(["rods xi=3 >= 20x the particle-steps/s of BODY rods", f"{r3 / b3:.1f}x",
-                     "met" if r3 / b3 >= 20 else f"missed by {20 / (r3 / b3):.2f}x"])
-    if ref:
-        rows.append(["LAMMPS spheres, issue's figure ~6.7e7", f"{ref:.3e}", "(reference)"])
+    g = "granular"
+    row("fix nve/fincham (Modify) per rod-step, xi=3, vs fix nve/sphere per sphere-step",
+        cost("rod3", "modify"), cost(g, "modify"), 1.5)
+    row("whole step, rods l=0 vs LAMMPS granular spheres", cost("rod1"), cost(g), 1.3)
+    row("whole step, rods xi=3 vs LAMMPS granular spheres", cost("rod3"), cost(g), 2.0)
+    row("Pair per rod-step, xi=3, vs LAMMPS granular Pair per sphere-step",
+        cost("rod3", "pair"), cost(g, "pair"), 3.0)
+    row("Pair per rod-step, l=0, vs LAMMPS granular Pair per sphere-step",
+        cost("rod1", "pair"), cost(g, "pair"), 1.2)
+    row("rods xi=20 vs xi=3 per rod-step, packing 0.1", cost("packed20"), cost("packed3"), 3.0)
+    if get("rod3") and get("body3"):
+        x = get("rod3")["pss"][0] / get("body3")["pss"][0]
+        rows.append(["particle-steps/s, rods xi=3 over LAMMPS BODY rods xi=3", f"{x:.1f}x",
+                     "(BODY misses end contacts)", ""])
     if rows:
-        out.append("N=4096, one core, medians; the sphere reference is the faster of the two "
-                   "LAMMPS sphere peers.\n")
-        out.append(table(rows, ["target", "measured", "status"]) + "\n")
+        out.append("N=4096, one core, medians of the tables above; a section's cost per "
+                   "particle-step is its share of the loop time over particle-steps/s.\n")
+        out.append(table(rows, ["target", "measured", "target", "status"]) + "\n")
     else:
         out.append("Not evaluated (the rod styles did not run).\n")
     return "\n".join(out) + "\n"

@@ -36,8 +36,10 @@ static constexpr int SIZE_HISTORY = 3;
 // default near-parallel blend angle of the contact point (degrees): off, the blend is not
 // conservative (doc/pair_spherocyl_hooke.rst)
 static constexpr double PARALLEL_ANGLE_DEFAULT = 0.0;
-// neigh_trim auto trims a neighbor list with more pairs per atom than this
-static constexpr double TRIM_AUTO_PAIRS = 4.0;
+// neigh_trim auto trims a neighbor list with more pairs per atom than this: measured on the
+// benchmark gas (one core, N = 4096), trimming pays from about one listed pair per rod on
+// (xi = 3, 1.24 pairs: the pair time halves; xi = 2, 0.53 pairs: even)
+static constexpr double TRIM_AUTO_PAIRS = 1.0;
 // time step limits in shortest collision times: a warning above the first, an error above
 // the second (timestep_check no: a warning)
 static constexpr double DT_WARN = 0.1, DT_ERROR = 0.5;
