@@ -14,6 +14,7 @@
 
 #include <mpi.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 
@@ -134,6 +135,23 @@ std::map<int, AtomState> snapshot(Lammps &l)
     out[a->tag[i]] = s;
   }
   return out;
+}
+
+double max_state_difference(Lammps &a, Lammps &b, double omega_scale)
+{
+  const auto sa = snapshot(a), sb = snapshot(b);
+  EXPECT_EQ(sa.size(), sb.size());
+  double d = 0.0;
+  for (const auto &[tag, s] : sa) {
+    const auto &t = sb.at(tag);
+    for (int k = 0; k < 3; k++) {
+      d = std::fmax(d, std::fabs(s.x[k] - t.x[k]));
+      d = std::fmax(d, std::fabs(s.v[k] - t.v[k]));
+      d = std::fmax(d, std::fabs(s.omega[k] - t.omega[k]) / omega_scale);
+    }
+    for (int k = 0; k < 4; k++) d = std::fmax(d, std::fabs(s.quat[k] - t.quat[k]));
+  }
+  return d;
 }
 
 namespace {

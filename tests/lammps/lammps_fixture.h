@@ -53,6 +53,9 @@ struct AtomState {
   double radius, length, rmass;
 };
 std::map<int, AtomState> snapshot(Lammps &l);
+// Largest difference between the per-atom states of two runs, atoms matched by tag:
+// positions, velocities, quaternions, and angular velocities over omega_scale (their size).
+double max_state_difference(Lammps &a, Lammps &b, double omega_scale = 1.0);
 
 // Registers the test-only fix style "test/torque" in this instance. It adds a per-atom torque
 // in post_force (and at setup): "fix ID group test/torque const Tx Ty Tz" (space frame) or

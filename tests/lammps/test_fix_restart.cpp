@@ -17,6 +17,9 @@ using namespace SpherocylTest;
 
 namespace {
 
+// the angular velocities of the gas are of this size (rad/s): differences relative to it
+constexpr double OMEGA_SCALE = 40.0;
+
 // 64 rods of random orientation, velocity and angular velocity in a periodic box, ballistic
 // translation, an orientation-dependent torque (test/torque align) and free precession.
 void gas(Lammps &l)
@@ -40,23 +43,6 @@ void reopen(Lammps &l, const std::string &file, const std::string &fix_id)
           "fix tq all test/torque align 2e-4"});
 }
 
-double max_diff(Lammps &a, Lammps &b)
-{
-  auto sa = snapshot(a), sb = snapshot(b);
-  EXPECT_EQ(sa.size(), sb.size());
-  double d = 0.0;
-  for (auto &[tag, s] : sa) {
-    const auto &t = sb.at(tag);
-    for (int k = 0; k < 3; k++) {
-      d = std::fmax(d, std::fabs(s.x[k] - t.x[k]));
-      d = std::fmax(d, std::fabs(s.v[k] - t.v[k]));
-      d = std::fmax(d, std::fabs(s.omega[k] - t.omega[k]) / 40.0);
-    }
-    for (int k = 0; k < 4; k++) d = std::fmax(d, std::fabs(s.quat[k] - t.quat[k]));
-  }
-  return d;
-}
-
 }    // namespace
 
 TEST(FixNveFinchamRestart, ContinuedRunEqualsOneRun)
@@ -67,7 +53,7 @@ TEST(FixNveFinchamRestart, ContinuedRunEqualsOneRun)
   a.cmd("run 1000");
   b.cmds({"run 500", "run 500"});
   // not bit for bit: the setup of the second run remaps atoms into the periodic box
-  EXPECT_LE(max_diff(a, b), 1e-15);
+  EXPECT_LE(max_state_difference(a, b, OMEGA_SCALE), 1e-15);
 }
 
 // the atom style's leap-frog state by tag: fincham_half (4 columns) and fincham_full (3)
@@ -101,7 +87,7 @@ TEST(FixNveFinchamRestart, RestartEqualsOneRun)
     for (int k = 0; k < 7; k++) EXPECT_EQ(read.at(tag)[k], v[k]) << tag << " " << k;
   EXPECT_GT(read.begin()->second[3], 0.0);    // a state of this timestep
   c.cmd("run 500");
-  const double d = max_diff(a, c);
+  const double d = max_state_difference(a, c, OMEGA_SCALE);
   std::printf("restart vs uninterrupted: max difference %.3e\n", d);
   EXPECT_LE(d, 1e-14);
 
@@ -113,7 +99,7 @@ TEST(FixNveFinchamRestart, RestartEqualsOneRun)
           "run 0"});
   EXPECT_EQ(fincham_state(e).begin()->second[3], 0.0);
   e.cmd("run 500");
-  const double de = max_diff(a, e);
+  const double de = max_state_difference(a, e, OMEGA_SCALE);
   std::printf("restart from the data file: max difference %.3e\n", de);
   EXPECT_LE(de, 1e-12);
 }
@@ -133,7 +119,7 @@ TEST(FixNveFinchamRestart, RestartAfterRunZero)
   Lammps c;
   reopen(c, file, "integ");
   c.cmd("run 300");
-  EXPECT_LE(max_diff(a, c), 1e-12);
+  EXPECT_LE(max_state_difference(a, c, OMEGA_SCALE), 1e-12);
 }
 
 // replicate copies each atom's state with it: the replicas turn exactly as their originals

@@ -43,21 +43,6 @@ void reopen(Lammps &l, const std::string &file, const std::string &floor_id)
           std::string("fix sides all ") + WALLS + " xplane 0 0.1", "timestep 3e-5"});
 }
 
-double max_diff(Lammps &a, Lammps &b)
-{
-  auto sa = snapshot(a), sb = snapshot(b);
-  EXPECT_EQ(sa.size(), sb.size());
-  double d = 0.0;
-  for (auto &[tag, s] : sa) {
-    const auto &t = sb.at(tag);
-    for (int k = 0; k < 3; k++) {
-      d = std::fmax(d, std::fabs(s.x[k] - t.x[k]));
-      d = std::fmax(d, std::fabs(s.v[k] - t.v[k]));
-    }
-  }
-  return d;
-}
-
 }    // namespace
 
 TEST(FixWallSpherocylRestart, RestartedRunEqualsTheContinuedRun)
@@ -73,11 +58,11 @@ TEST(FixWallSpherocylRestart, RestartedRunEqualsTheContinuedRun)
   Lammps c;
   reopen(c, file, "floor");
   c.cmd("run 3000");
-  EXPECT_EQ(max_diff(a, c), 0.0);
+  EXPECT_EQ(max_state_difference(a, c), 0.0);
 
   // the springs and the phase mattered: with another fix ID they start anew
   Lammps e;
   reopen(e, file, "other");
   e.cmd("run 3000");
-  EXPECT_GT(max_diff(a, e), 1e-9);
+  EXPECT_GT(max_state_difference(a, e), 1e-9);
 }

@@ -5,12 +5,15 @@
 #include "spherocyl_contact.h"
 #include "spherocyl_inertia.h"
 
+#include "random_unit.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 using namespace SpherocylKernel;
+using SpherocylTest::random_unit;
 
 namespace {
 
@@ -52,17 +55,6 @@ void rotate(const double a[3], const double e[3], double th, double out[3])
   const double ea = dot3(e, a);
   for (int k = 0; k < 3; k++)
     out[k] = a[k] * std::cos(th) + c[k] * std::sin(th) + e[k] * ea * (1.0 - std::cos(th));
-}
-
-void random_unit(std::mt19937_64 &rng, double a[3])
-{
-  std::normal_distribution<double> g(0.0, 1.0);
-  double n2;
-  do {
-    for (int k = 0; k < 3; k++) a[k] = g(rng);
-    n2 = dot3(a, a);
-  } while (n2 < 1e-6);
-  for (int k = 0; k < 3; k++) a[k] /= std::sqrt(n2);
 }
 
 const double ZERO[3] = {0.0, 0.0, 0.0};

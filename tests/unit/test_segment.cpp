@@ -2,12 +2,15 @@
 // hand-worked special cases.
 #include "spherocyl_segment.h"
 
+#include "random_unit.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 using namespace SpherocylKernel;
+using SpherocylTest::random_unit;
 
 namespace {
 
@@ -55,17 +58,6 @@ double grid_distance(const Seg &i, const Seg &j, int n)
     }
   }
   return best;
-}
-
-void random_unit(std::mt19937_64 &rng, double a[3])
-{
-  std::normal_distribution<double> g(0.0, 1.0);
-  double n2 = 0.0;
-  do {
-    for (int k = 0; k < 3; k++) a[k] = g(rng);
-    n2 = dot3(a, a);
-  } while (n2 < 1e-6);
-  for (int k = 0; k < 3; k++) a[k] /= std::sqrt(n2);
 }
 
 Seg make(double x, double y, double z, double ax, double ay, double az, double h)

@@ -6,28 +6,19 @@
 // region walls.
 #include "spherocyl_wall.h"
 
+#include "random_unit.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 using namespace SpherocylKernel;
+using SpherocylTest::random_unit;
 
 namespace {
 
 constexpr double KN = 1.0e4;
-
-void random_unit(std::mt19937_64 &rng, double a[3])
-{
-  std::normal_distribution<double> g(0.0, 1.0);
-  double n2 = 0.0;
-  do {
-    for (int k = 0; k < 3; k++) a[k] = g(rng);
-    n2 = dot3(a, a);
-  } while (n2 < 1e-6);
-  const double inv = 1.0 / std::sqrt(n2);
-  for (int k = 0; k < 3; k++) a[k] *= inv;
-}
 
 // smallest of f over the segment by sampling (the reference)
 template <class F> double sampled_min(const double x[3], const double a[3], double h, F f)
