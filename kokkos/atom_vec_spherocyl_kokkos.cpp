@@ -86,6 +86,21 @@ template <class DeviceType> Buf<DeviceType> rows_of(const tdual_comm_buf &buf, i
   return Buf<DeviceType>(b.data(), (b.extent(0) * b.extent(1)) / ncol, ncol);
 }
 
+// entry ii of the fused self swaps (all swaps of one proc in one launch): which swap, and the
+// ghost i + first(iswap) that copies atom j
+template <class Scan, class List, class First, class G2L>
+KOKKOS_INLINE_FUNCTION void fused_self_entry(int ii, const Scan &scan, const List &l,
+                                             const First &first, const G2L &g, int &iswap,
+                                             int &i, int &j)
+{
+  iswap = 0;
+  while (ii >= scan(iswap)) iswap++;
+  i = (iswap > 0) ? ii - scan(iswap - 1) : ii;
+  const int nlocal = first(0);
+  j = l(iswap, i);
+  if (j >= nlocal) j = g(j - nlocal);
+}
+
 template <class DeviceType> constexpr ExecutionSpace space_of()
 {
   return ExecutionSpaceFromDevice<DeviceType>::space;
@@ -574,12 +589,8 @@ void AtomVecSpherocylKokkos::copy_extra_self_fused(int n, const DAT::tdual_int_2
   const auto g = g2l.template view<D>();
   Kokkos::parallel_for(
       Kokkos::RangePolicy<D>(0, n), KOKKOS_LAMBDA(const int &ii) {
-        int iswap = 0;
-        while (ii >= scan(iswap)) iswap++;
-        const int i = (iswap > 0) ? ii - scan(iswap - 1) : ii;
-        const int nlocal = first(0);
-        int j = l(iswap, i);
-        if (j >= nlocal) j = g(j - nlocal);
+        int iswap, i, j;
+        fused_self_entry(ii, scan, l, first, g, iswap, i, j);
         for (int k = 0; k < 4; k++) quat(i + first(iswap), k) = quat(j, k);
       });
   atomKK->modified(space_of<D>(), SPHEROCYL_QUAT_MASK);
@@ -720,13 +731,16 @@ int AtomVecSpherocylKokkos::pack_comm_impl(int n, const DAT::tdual_int_1d &list,
                                            const int *pbc, bool vel)
 {
   const ExecutionSpace space = space_of<DeviceType>();
-  atomKK->sync(space, vel ? X_MASK | V_MASK | OMEGA_MASK | MASK_MASK : X_MASK);
+  atomKK->sync(space,
+               (vel ? X_MASK | V_MASK | OMEGA_MASK | MASK_MASK : X_MASK) | SPHEROCYL_QUAT_MASK);
   const SwapShift s =
       comm_shift(domain, pbc_flag, pbc, vel ? deform_vremap : 0, deform_groupbit, h_rate);
-  const int ncol = (vel ? comm_offset(true) : comm_offset(false)) + EXTRA_COMM;
+  const int offset = comm_offset(vel), ncol = offset + EXTRA_COMM;
   const StandardViews<DeviceType> a(atomKK);
+  const ExtraViews<DeviceType> e(this);
   const auto b = rows_of<DeviceType>(buf, ncol);
   const auto l = list.template view<DeviceType>();
+  // one kernel for the standard fields and ours: it runs every step, per swap
   Kokkos::parallel_for(
       Kokkos::RangePolicy<DeviceType>(0, n), KOKKOS_LAMBDA(const int &i) {
         const int j = l(i);
@@ -736,8 +750,8 @@ int AtomVecSpherocylKokkos::pack_comm_impl(int n, const DAT::tdual_int_1d &list,
           for (int k = 0; k < 3; k++) b(i, 3 + k) = a.v(j, k) + (remap ? s.dv[k] : 0.0);
           for (int k = 0; k < 3; k++) b(i, 6 + k) = a.omega(j, k);
         }
+        e.pack(b, i, offset, j, COMM);
       });
-  pack_extra<DeviceType>(n, list, buf, ncol, comm_offset(vel), COMM);
   return n * ncol;
 }
 
@@ -746,10 +760,11 @@ void AtomVecSpherocylKokkos::unpack_comm_impl(int n, int nfirst, const DAT::tdua
                                               bool vel)
 {
   const ExecutionSpace space = space_of<DeviceType>();
-  const spherocyl_mask_t m = vel ? X_MASK | V_MASK | OMEGA_MASK : X_MASK;
+  const spherocyl_mask_t m = (vel ? X_MASK | V_MASK | OMEGA_MASK : X_MASK) | SPHEROCYL_QUAT_MASK;
   atomKK->sync(space, m);
-  const int ncol = comm_offset(vel) + EXTRA_COMM;
+  const int offset = comm_offset(vel), ncol = offset + EXTRA_COMM;
   const StandardViews<DeviceType> a(atomKK);
+  const ExtraViews<DeviceType> e(this);
   const auto b = rows_of<DeviceType>(buf, ncol);
   Kokkos::parallel_for(
       Kokkos::RangePolicy<DeviceType>(0, n), KOKKOS_LAMBDA(const int &i) {
@@ -759,9 +774,9 @@ void AtomVecSpherocylKokkos::unpack_comm_impl(int n, int nfirst, const DAT::tdua
           for (int k = 0; k < 3; k++) a.v(j, k) = b(i, 3 + k);
           for (int k = 0; k < 3; k++) a.omega(j, k) = b(i, 6 + k);
         }
+        e.unpack(b, i, offset, j, COMM);
       });
   atomKK->modified(space, m);
-  unpack_extra<DeviceType>(n, nfirst, buf, ncol, comm_offset(vel), COMM);
 }
 
 int AtomVecSpherocylKokkos::pack_comm_kokkos(const int &n, const DAT::tdual_int_1d &list,
@@ -824,8 +839,7 @@ void AtomVecSpherocylKokkos::comm_self_fused_on(int n, const DAT::tdual_int_2d &
 {
   const X_FLOAT xprd = domain->xprd, yprd = domain->yprd, zprd = domain->zprd;
   const X_FLOAT xy = domain->xy, xz = domain->xz, yz = domain->yz;
-  atomKK->sync(space_of<D>(), X_MASK);
-  atomKK->sync(space_of<D>(), SPHEROCYL_QUAT_MASK);
+  atomKK->sync(space_of<D>(), X_MASK | SPHEROCYL_QUAT_MASK);
   const StandardViews<D> a(atomKK);
   const auto quat = k_quat.template view<D>();
   const auto l = list.template view<D>();
@@ -836,13 +850,9 @@ void AtomVecSpherocylKokkos::comm_self_fused_on(int n, const DAT::tdual_int_2d &
   const auto g = g2l.template view<D>();
   Kokkos::parallel_for(
       Kokkos::RangePolicy<D>(0, n), KOKKOS_LAMBDA(const int &ii) {
-        int iswap = 0;
-        while (ii >= scan(iswap)) iswap++;
-        const int i = (iswap > 0) ? ii - scan(iswap - 1) : ii;
+        int iswap, i, j;
+        fused_self_entry(ii, scan, l, first, g, iswap, i, j);
         const int nf = first(iswap);
-        const int nlocal = first(0);
-        int j = l(iswap, i);
-        if (j >= nlocal) j = g(j - nlocal);
         X_FLOAT dx = 0.0, dy = 0.0, dz = 0.0;
         if (pf(ii)) {
           dx = pb(ii, 0) * xprd + pb(ii, 5) * xy + pb(ii, 4) * xz;
@@ -854,8 +864,7 @@ void AtomVecSpherocylKokkos::comm_self_fused_on(int n, const DAT::tdual_int_2d &
         a.x(i + nf, 2) = a.x(j, 2) + dz;
         for (int k = 0; k < 4; k++) quat(i + nf, k) = quat(j, k);
       });
-  atomKK->modified(space_of<D>(), X_MASK);
-  atomKK->modified(space_of<D>(), SPHEROCYL_QUAT_MASK);
+  atomKK->modified(space_of<D>(), X_MASK | SPHEROCYL_QUAT_MASK);
 }
 
 // one proc, all swaps in one launch (CommKokkos::forward_comm_device, no ghost velocities)

@@ -127,11 +127,19 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinch
   if (w[0] != omega(i, 0) || w[1] != omega(i, 1) || w[2] != omega(i, 2)) half(i, HALF_DT) = 0.0;
 }
 
+// kicks (1, or 2 for final + initial of the fused step) velocity half kicks, added one after
+// the other as the separate calls add them; f, m read and v written once
 template <class DeviceType>
-KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::translate_half(int i) const
+KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::translate_half(int i,
+                                                                           int kicks) const
 {
   const double dtfm = dtf / rmass(i);
-  for (int k = 0; k < 3; k++) v(i, k) += dtfm * f(i, k);
+  for (int k = 0; k < 3; k++) {
+    const double a = dtfm * f(i, k);
+    double vk = v(i, k) + a;
+    if (kicks == 2) vk += a;
+    v(i, k) = vk;
+  }
 }
 
 // (re)start if needed, one Fincham step, drift, the half-step omega
@@ -172,7 +180,7 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinch
                                                                       const int &i) const
 {
   if (!(mask(i) & groupbit)) return;
-  translate_half(i);
+  translate_half(i, 1);
   rotate(i);
 }
 
@@ -182,7 +190,7 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinch
                                                                       const int &i) const
 {
   if (!(mask(i) & groupbit)) return;
-  translate_half(i);
+  translate_half(i, 1);
   if (half(i, HALF_DT) != dt) return;
   const double q[4] = {quat(i, 0), quat(i, 1), quat(i, 2), quat(i, 3)};
   const double w[3] = {half(i, 0), half(i, 1), half(i, 2)};
@@ -202,8 +210,7 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinch
                                                                       const int &i) const
 {
   if (!(mask(i) & groupbit)) return;
-  translate_half(i);
-  translate_half(i);
+  translate_half(i, 2);
   rotate(i);
 }
 

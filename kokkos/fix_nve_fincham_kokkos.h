@@ -57,7 +57,7 @@ template <class DeviceType> class FixNVEFinchamKokkos : public FixNVEFincham {
   double dt, dtf, ftm2v;
 
   template <class Tag> void launch(spherocyl_mask_t read, spherocyl_mask_t modify);
-  KOKKOS_INLINE_FUNCTION void translate_half(int i) const;
+  KOKKOS_INLINE_FUNCTION void translate_half(int i, int kicks) const;
   KOKKOS_INLINE_FUNCTION void rotate(int i) const;
 };
 

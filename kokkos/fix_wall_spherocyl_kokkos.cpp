@@ -73,17 +73,8 @@ template <class DeviceType> void FixWallSpherocylKokkos<DeviceType>::init()
 template <class DeviceType> void FixWallSpherocylKokkos<DeviceType>::post_force(int)
 {
   atomKK->sync(execution_space, WALL_READ);
-  auto avecKK = dynamic_cast<AtomVecSpherocylKokkos *>(atom->avec);
-  x = atomKK->k_x.template view<DeviceType>();
-  v = atomKK->k_v.template view<DeviceType>();
-  omega = atomKK->k_omega.template view<DeviceType>();
-  f = atomKK->k_f.template view<DeviceType>();
-  torque = atomKK->k_torque.template view<DeviceType>();
-  rmass = atomKK->k_rmass.template view<DeviceType>();
-  radius = atomKK->k_radius.template view<DeviceType>();
+  rods.fetch(atomKK);
   mask = atomKK->k_mask.template view<DeviceType>();
-  length = avecKK->k_length.template view<DeviceType>();
-  quat = avecKK->k_quat.template view<DeviceType>();
 
   walls_kk = fixed_walls_now();
   settings_kk = contact_settings();
@@ -116,17 +107,7 @@ KOKKOS_INLINE_FUNCTION void FixWallSpherocylKokkos<DeviceType>::operator()(
     TagFixWallSpherocyl<HISTORY>, const int i, SpherocylWallSums &sums) const
 {
   if (!(mask(i) & groupbit_kk)) return;
-  ContactRod ri;
-  const double q[4] = {quat(i, 0), quat(i, 1), quat(i, 2), quat(i, 3)};
-  quat_to_axis(q, ri.axis);
-  for (int k = 0; k < 3; k++) {
-    ri.x[k] = x(i, k);
-    ri.v[k] = v(i, k);
-    ri.omega[k] = omega(i, k);
-  }
-  ri.half_length = 0.5 * length(i);
-  ri.radius = radius(i);
-  ri.mass = rmass(i);
+  const ContactRod ri = load_rod(rods.rod(i));
 
   double sh[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   const int nsh = cylinder_kk ? 3 : 6;
@@ -144,8 +125,8 @@ KOKKOS_INLINE_FUNCTION void FixWallSpherocylKokkos<DeviceType>::operator()(
     const ContactForce &cf = res[c].cf;
     const int slot = cylinder_kk ? -1 : (which[c] == 0 ? SUM_LO : SUM_HI);
     for (int k = 0; k < 3; k++) {
-      f(i, k) += cf.f[k];
-      torque(i, k) += cf.torque_i[k];
+      rods.f(i, k) += cf.f[k];
+      rods.torque(i, k) += cf.torque_i[k];
       sums.s[k] -= cf.f[k];
       if (slot >= 0) sums.s[slot + k] -= cf.f[k];
     }

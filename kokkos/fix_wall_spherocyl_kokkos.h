@@ -16,6 +16,7 @@ FixStyle(wall/spherocyl/kk/host,FixWallSpherocylKokkos<LMPHostType>);
 #include "fix_wall_spherocyl.h"
 #include "kokkos_base.h"
 #include "spherocyl_kokkos_compat.h"
+#include "spherocyl_kokkos_views.h"
 
 namespace LAMMPS_NS {
 
@@ -76,13 +77,8 @@ template <class DeviceType> class FixWallSpherocylKokkos : public FixWallSpheroc
   tdual_history k_history;
   spherocyl_view_t<DeviceType, tdual_history> d_history;
 
-  typename KK::t_x_const x;
-  typename KK::t_v_const v, omega;
-  typename KK::t_f f, torque;
-  typename KK::t_float_1d_const rmass, radius;
+  SpherocylContactViews<DeviceType> rods;    // x, v, omega, quat, shape; f, torque
   typename AT::t_int_1d_randomread mask;
-  spherocyl_view_t<DeviceType, tdual_spherocyl_1d> length;
-  spherocyl_view_t<DeviceType, tdual_spherocyl_4> quat;
 
   SpherocylKernel::FixedWalls walls_kk;
   SpherocylKernel::ContactSettings settings_kk;

@@ -120,17 +120,8 @@ void PairSpherocylHookeKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
   if (eflag_in || vflag_in) atomKK->modified(execution_space, datamask_modify);
   else atomKK->modified(execution_space, F_MASK | TORQUE_MASK);
 
-  auto avecKK = dynamic_cast<AtomVecSpherocylKokkos *>(atom->avec);
-  x = atomKK->k_x.template view<DeviceType>();
-  v = atomKK->k_v.template view<DeviceType>();
-  omega = atomKK->k_omega.template view<DeviceType>();
-  f = atomKK->k_f.template view<DeviceType>();
-  torque = atomKK->k_torque.template view<DeviceType>();
+  rods.fetch(atomKK);
   type = atomKK->k_type.template view<DeviceType>();
-  rmass = atomKK->k_rmass.template view<DeviceType>();
-  radius = atomKK->k_radius.template view<DeviceType>();
-  length = avecKK->k_length.template view<DeviceType>();
-  quat = avecKK->k_quat.template view<DeviceType>();
 
   nlocal = atom->nlocal;
   nall = atom->nlocal + atom->nghost;
@@ -149,11 +140,6 @@ void PairSpherocylHookeKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
   }
 
   copymode = 1;
-
-  // rod axes of owned and ghost atoms, once per force call
-  if ((int) d_axis.extent(0) < nall) d_axis = decltype(d_axis)("pair:axis", atom->nmax);
-  Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, TagPairSpherocylHookeAxes>(0, nall),
-                       *this);
 
   auto k_list = static_cast<NeighListKokkos<DeviceType> *>(list);
   d_numneigh = k_list->d_numneigh;
@@ -212,8 +198,8 @@ void PairSpherocylHookeKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
 
 /* ----------------------------------------------------------------------
    one launch of the contact loop: a plain loop, or a reduction for energy/virial (to the
-   host, as LAMMPS's pair styles) or for the contact statistics only (into a device view,
-   then added to the device's running total of onsets: no host round trip)
+   host, as LAMMPS's pair styles) or for the contact statistics only (into a device view; the
+   kernel adds onsets to the device's running total: no host round trip)
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
@@ -242,29 +228,9 @@ void PairSpherocylHookeKokkos<DeviceType>::launch_tagged(int inum, SpherocylPair
   } else {
     Kokkos::parallel_for(policy, *this);
   }
-  if (STATS) accumulate_onsets();
-}
-
-// the device's running total of onsets += this force call's
-template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::accumulate_onsets()
-{
-  auto s = d_sums;
-  auto total = d_onsets_total;
-  Kokkos::parallel_for(
-      Kokkos::RangePolicy<DeviceType>(0, 1), KOKKOS_LAMBDA(const int) { total() += s().onsets; });
 }
 
 /* ---------------------------------------------------------------------- */
-
-template <class DeviceType>
-KOKKOS_INLINE_FUNCTION void
-PairSpherocylHookeKokkos<DeviceType>::operator()(TagPairSpherocylHookeAxes, const int i) const
-{
-  const double q[4] = {quat(i, 0), quat(i, 1), quat(i, 2), quat(i, 3)};
-  double a[3];
-  quat_to_axis(q, a);
-  for (int k = 0; k < 3; k++) d_axis(i, k) = a[k];
-}
 
 // a pair seen by two loops (full list; newton off with j a ghost) counts half in each
 template <class DeviceType>
@@ -290,22 +256,13 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
   Kokkos::View<typename KK::t_f::data_type, typename KK::t_f::array_layout,
                typename KKDevice<DeviceType>::value,
                Kokkos::MemoryTraits<AtomicF<NEIGHFLAG>::value>>
-      a_f = f, a_torque = torque;
+      a_f = rods.f, a_torque = rods.torque;
   Kokkos::View<double *, Kokkos::LayoutRight, typename KKDevice<DeviceType>::value,
                Kokkos::MemoryTraits<AtomicF<NEIGHFLAG>::value>>
       a_count = d_count;
 
   const int i = d_ilist[ii];
-  ContactRod ri;
-  for (int k = 0; k < 3; k++) {
-    ri.x[k] = x(i, k);
-    ri.axis[k] = d_axis(i, k);
-    ri.v[k] = v(i, k);
-    ri.omega[k] = omega(i, k);
-  }
-  ri.half_length = 0.5 * length(i);
-  ri.radius = radius(i);
-  ri.mass = rmass(i);
+  const ContactRod ri = load_rod(rods.rod(i));
   const int itype = type(i);
   const int jnum = d_numneigh[i];
 
@@ -326,7 +283,7 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
       for (int k = 0; k < 3; k++) sh[k] = d_firstshear(i, 3 * jj + k);
 
     ContactResult res;
-    const bool touching = spherocyl_contact(ri, ViewRod{this, j}, c, settings_kk, factor_lj,
+    const bool touching = spherocyl_contact(ri, rods.rod(j), c, settings_kk, factor_lj,
                                             spring ? sh : nullptr, res);
     if (HISTORY) {
       if (touching != was_touching) d_firsttouch(i, jj) = touching ? 1 : 0;
@@ -350,17 +307,21 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
     if (STATS) {
       ContactStats st = {0.0, 0.0, 0.0};
       count_contact(st, w, was_touching || !settings_kk.update_history, res.g.delta, ri.radius,
-                    radius(j));
+                    rods.radius(j));
       sums.contacts += st.contacts;
       sums.onsets += st.onsets;
       sums.overlap += st.overlap;
+      // onsets are rare: straight into the running total (sums of 1 and 1/2, exact in any
+      // order), no second kernel per step
+      if (st.onsets != 0.0) Kokkos::atomic_add(&d_onsets_total(), st.onsets);
       if (stats_peratom) {
         count_i += 1.0;
         if (NEIGHFLAG != FULL && j < nlocal) a_count(j) += 1.0;
       }
     }
     if (EVFLAG) {
-      const double dx[3] = {ri.x[0] - x(j, 0), ri.x[1] - x(j, 1), ri.x[2] - x(j, 2)};
+      const double dx[3] = {ri.x[0] - rods.x(j, 0), ri.x[1] - rods.x(j, 1),
+                            ri.x[2] - rods.x(j, 2)};
       if (eflag_global) sums.ev.evdwl += w * cf.energy;
       if (vflag_global) {
         sums.ev.v[0] += w * dx[0] * cf.f[0];

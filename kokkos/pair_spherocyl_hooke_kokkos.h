@@ -16,6 +16,7 @@ PairStyle(spherocyl/hooke/kk/host,PairSpherocylHookeKokkos<LMPHostType>);
 #include "pair_kokkos.h"
 #include "pair_spherocyl_hooke.h"
 #include "spherocyl_kokkos_compat.h"
+#include "spherocyl_kokkos_views.h"
 
 namespace LAMMPS_NS {
 
@@ -23,7 +24,6 @@ template <class DeviceType> class FixNeighHistoryKokkos;
 
 template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int STATS, int EVFLAG>
 struct TagPairSpherocylHookeCompute {};
-struct TagPairSpherocylHookeAxes {};
 
 // what one force call sums over the contacts: energy and virial (EV_FLOAT) and the contact
 // statistics (SpherocylKernel::ContactStats)
@@ -60,8 +60,6 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   double init_one(int, int) override;
   SpherocylKernel::ContactStats contact_stats() override;
   double *contact_counts() override;
-  // public: device lambdas may not sit in protected or private members (CUDA)
-  void accumulate_onsets();
 
   template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int STATS, int EVFLAG>
   KOKKOS_INLINE_FUNCTION void
@@ -71,30 +69,10 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   KOKKOS_INLINE_FUNCTION void
   operator()(TagPairSpherocylHookeCompute<NEIGHFLAG, NEWTON_PAIR, HISTORY, STATS, EVFLAG>,
              const int) const;
-  KOKKOS_INLINE_FUNCTION void operator()(TagPairSpherocylHookeAxes, const int) const;
-
-  // rod j of a contact, read from the views on demand (see SpherocylKernel::spherocyl_contact)
-  struct ViewRod {
-    const PairSpherocylHookeKokkos *p;
-    int j;
-    KOKKOS_INLINE_FUNCTION double x(int k) const { return p->x(j, k); }
-    KOKKOS_INLINE_FUNCTION double half_length() const { return 0.5 * p->length(j); }
-    KOKKOS_INLINE_FUNCTION double radius() const { return p->radius(j); }
-    KOKKOS_INLINE_FUNCTION double axis(int k) const { return p->d_axis(j, k); }
-    KOKKOS_INLINE_FUNCTION double v(int k) const { return p->v(j, k); }
-    KOKKOS_INLINE_FUNCTION double omega(int k) const { return p->omega(j, k); }
-    KOKKOS_INLINE_FUNCTION double mass() const { return p->rmass(j); }
-  };
 
  protected:
-  typename KK::t_x_const x;
-  typename KK::t_v_const v, omega;
-  typename KK::t_f f, torque;
+  SpherocylContactViews<DeviceType> rods;    // x, v, omega, quat, shape; f, torque
   typename AT::t_int_1d_randomread type;
-  typename KK::t_float_1d_const rmass, radius;
-  spherocyl_view_t<DeviceType, tdual_spherocyl_1d> length;
-  spherocyl_view_t<DeviceType, tdual_spherocyl_4> quat;
-  Kokkos::View<double *[3], Kokkos::LayoutRight, DeviceType> d_axis;    // owned + ghost rods
 
   typename AT::t_neighbors_2d d_neighbors;
   typename AT::t_int_1d_randomread d_ilist;

@@ -27,6 +27,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "spherocyl_clones.h"
 #include "spherocyl_fincham.h"
 #include "spherocyl_inertia.h"
 #include "spherocyl_math.h"
@@ -43,16 +44,6 @@ using namespace SpherocylKernel;
 static constexpr int HALF_DT = AtomVecSpherocyl::HALF_DT;
 
 namespace {
-
-// GCC on x86-64: the loops over atoms are also compiled for AVX2 and AVX-512 and picked at load
-// time; build flags stay as they are. No FMA in the clones: no contraction of a * b + c, so
-// every clone gives the results of the scalar code bit for bit.
-#if defined(__GNUC__) && !defined(__clang__) && !defined(__INTEL_COMPILER) && \
-    defined(__x86_64__) && !defined(__CUDACC__)
-#define SPHEROCYL_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define SPHEROCYL_CLONES
-#endif
 
 // the per-atom arrays one integration pass reads and writes, as flat arrays (LAMMPS allocates
 // each 2d per-atom array contiguously)

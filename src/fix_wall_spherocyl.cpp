@@ -12,6 +12,7 @@
 #include "math_const.h"
 #include "memory.h"
 #include "region.h"
+#include "spherocyl_atom_rod.h"
 #include "spherocyl_coeffs.h"
 #include "spherocyl_wall.h"
 #include "update.h"
@@ -319,25 +320,6 @@ void FixWallSpherocyl::post_force(int /*vflag*/)
   else fixed_walls();
 }
 
-namespace {
-
-ContactRod rod_of(Atom *atom, const double *length, int i)
-{
-  ContactRod r;
-  for (int k = 0; k < 3; k++) {
-    r.x[k] = atom->x[i][k];
-    r.v[k] = atom->v[i][k];
-    r.omega[k] = atom->omega[i][k];
-  }
-  quat_to_axis(atom->quat[i], r.axis);
-  r.half_length = 0.5 * length[i];
-  r.radius = atom->radius[i];
-  r.mass = atom->rmass[i];
-  return r;
-}
-
-}    // namespace
-
 void FixWallSpherocyl::add_contact(int i, const ContactResult &res, int sum_slot)
 {
   const ContactForce &cf = res.cf;
@@ -377,7 +359,7 @@ void FixWallSpherocyl::fixed_walls()
   int which[2];
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const ContactRod ri = rod_of(atom, avec->length, i);
+    const ContactRod ri = load_rod(atom_rod(atom, avec->length, i));
     const int n = fixed_wall_contacts(ri, walls, coeffs, settings,
                                       use_history ? history[i] : nullptr, res, which);
     for (int k = 0; k < n; k++)
@@ -409,7 +391,7 @@ void FixWallSpherocyl::region_walls()
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const ContactRod ri = rod_of(atom, avec->length, i);
+    const ContactRod ri = load_rod(atom_rod(atom, avec->length, i));
     const double h = ri.half_length, r = ri.radius;
     int n = 0;
     if (h > 0.0) n = nsamples > 0 ? nsamples : MAX(1, static_cast<int>(std::ceil(2.0 * h / r)));

@@ -17,6 +17,8 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "spherocyl_atom_rod.h"
+#include "spherocyl_clones.h"
 #include "spherocyl_coeffs.h"
 #include "tokenizer.h"
 #include "update.h"
@@ -46,34 +48,38 @@ static constexpr double DT_WARN = 0.1, DT_ERROR = 0.5;
 
 namespace {
 
-// rod j of a contact, read from the CPU per-atom arrays on demand (spherocyl_contact)
-struct AtomRod {
-  double *const *px, *const *paxis, *const *pv, *const *pomega;
-  const double *pradius, *plength, *pmass;
-  int j;
-  double x(int k) const { return px[j][k]; }
-  double half_length() const { return 0.5 * plength[j]; }
-  double radius() const { return pradius[j]; }
-  double axis(int k) const { return paxis[j][k]; }
-  double v(int k) const { return pv[j][k]; }
-  double omega(int k) const { return pomega[j][k]; }
-  double mass() const { return pmass[j]; }
-};
-
-ContactRod contact_rod(double **x, double **axis, double **v, double **omega,
-                       const double *radius, const double *length, const double *rmass, int i)
+// moved[i] = 1 for the rods whose axis segment may have moved farther than half since its
+// reference (x0, q0); true if any did. Flat arrays (LAMMPS allocates per-atom arrays
+// contiguously): the check of every rod every step vectorises.
+SPHEROCYL_CLONES bool mark_moved(const double *__restrict x, const double *__restrict x0,
+                                 const double *__restrict q, const double *__restrict q0,
+                                 const double *__restrict length, char *__restrict moved,
+                                 int n, double half)
 {
-  ContactRod r;
-  for (int k = 0; k < 3; k++) {
-    r.x[k] = x[i][k];
-    r.axis[k] = axis[i][k];
-    r.v[k] = v[i][k];
-    r.omega[k] = omega[i][k];
+  // sqrt(A) + sqrt(B) <= sqrt(2 (A + B)): rods within that bound stay (no square roots, the
+  // common case); the others take the exact bound
+  const double half2 = half * half;
+  int any = 0;
+  for (int i = 0; i < n; i++) {
+    const double d[3] = {x[3 * i] - x0[3 * i], x[3 * i + 1] - x0[3 * i + 1],
+                         x[3 * i + 2] - x0[3 * i + 2]};
+    const double c = q[4 * i] * q0[4 * i] + q[4 * i + 1] * q0[4 * i + 1] +
+        q[4 * i + 2] * q0[4 * i + 2] + q[4 * i + 3] * q0[4 * i + 3];
+    const double s2 = 1.0 - c * c;
+    const double b2 = length[i] * length[i] * (s2 > 0.0 ? s2 : 0.0);
+    const int m = 2.0 * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] + b2) > half2 ? 1 : 0;
+    moved[i] = m;
+    any |= m;
   }
-  r.half_length = 0.5 * length[i];
-  r.radius = radius[i];
-  r.mass = rmass[i];
-  return r;
+  if (!any) return false;
+  any = 0;
+  for (int i = 0; i < n; i++)
+    if (moved[i]) {
+      moved[i] = segment_displacement_bound(&x[3 * i], &x0[3 * i], &q[4 * i], &q0[4 * i],
+                                            0.5 * length[i]) > half ? 1 : 0;
+      any |= moved[i];
+    }
+  return any != 0;
 }
 
 }    // namespace
@@ -84,7 +90,7 @@ PairSpherocylHooke::PairSpherocylHooke(LAMMPS *lmp) :
     Pair(lmp), coeffs(nullptr), cut(nullptr), extent_type(nullptr), damping_mode(DAMP_REDUCED),
     limit_damping(0), parallel_angle(PARALLEL_ANGLE_DEFAULT), timestep_check(1), use_history(0),
     dt(0.0), stats_flag(0), stats_peratom(0), stats_now{0.0, 0.0, 0.0}, onsets_total(0.0),
-    contact_count(nullptr), nmax_count(0), axis(nullptr), nmax_axis(0), trim_mode(TRIM_AUTO),
+    contact_count(nullptr), nmax_count(0), trim_mode(TRIM_AUTO),
     trim_skin(-1.0), trimmed(false), trim_builds(0), fix_dummy(nullptr),
     fix_history(nullptr), avec(nullptr), neighprev(0)
 {
@@ -121,7 +127,6 @@ PairSpherocylHooke::~PairSpherocylHooke()
     memory->destroy(cut);
     delete[] extent_type;
   }
-  memory->destroy(axis);
   memory->destroy(contact_count);
 }
 
@@ -141,21 +146,6 @@ void PairSpherocylHooke::allocate()
   for (int i = 0; i < n; i++) extent_type[i] = 0.0;
 }
 
-/* ----------------------------------------------------------------------
-   space-frame axis of every owned and ghost rod, once per force evaluation
-------------------------------------------------------------------------- */
-
-void PairSpherocylHooke::update_axes()
-{
-  if (atom->nmax > nmax_axis) {
-    nmax_axis = atom->nmax;
-    memory->grow(axis, nmax_axis, 3, "pair:axis");
-  }
-  double **quat = atom->quat;
-  const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) quat_to_axis(quat[i], axis[i]);
-}
-
 ContactSettings PairSpherocylHooke::contact_settings(int update_history) const
 {
   const double s = std::sin(parallel_angle * DEG2RAD);
@@ -167,15 +157,11 @@ ContactSettings PairSpherocylHooke::contact_settings(int update_history) const
 void PairSpherocylHooke::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  update_axes();
 
   double **x = atom->x;
-  double **v = atom->v;
   double **f = atom->f;
-  double **omega = atom->omega;
   double **torque = atom->torque;
   const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
   const double *length = avec->length;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
@@ -205,17 +191,17 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
   trim_needed(rebuilt);
   int ilast = -1;
   ContactRod ri;
-  for_each_pair([&](int ii, int jj) {
+  for_each_pair([&](int ii, int jj) SPHEROCYL_ALWAYS_INLINE {
     const int i = ilist[ii];
     if (i != ilast) {
-      ri = contact_rod(x, axis, v, omega, radius, length, rmass, i);
+      load_rod(atom_rod(atom, length, i), ri);
       ilast = i;
     }
     const int jfull = firstneigh[i][jj];
     const int j = jfull & NEIGHMASK;
     const double factor_lj = special_lj[sbmask(jfull)];
     const ContactCoeffs &c = coeffs[type[i]][type[j]];
-    const AtomRod rj = {x, axis, v, omega, radius, length, rmass, j};
+    const AtomRod rj = atom_rod(atom, length, j);
     int *touch = use_history ? &firsttouch[i][jj] : nullptr;
     double *shear = (touch && c.kt > 0.0) ? &firstshear[i][SIZE_HISTORY * jj] : nullptr;
     const bool was_touching = touch && *touch;
@@ -306,16 +292,10 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
     return on;
   }
   if (!trimmed) return false;
-  const double half = 0.5 * trim_margin();
-  double **x = atom->x, **quat = atom->quat;
-  const double *length = avec->length;
   const int nall = atom->nlocal + atom->nghost;
-  bool any = false;
-  for (int i = 0; i < nall; i++) {
-    moved[i] = segment_displacement_bound(x[i], &trim_x[3 * i], quat[i], &trim_q[4 * i],
-                                          0.5 * length[i]) > half;
-    any = any || moved[i];
-  }
+  const bool any = nall > 0 &&
+      mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
+                 moved.data(), nall, 0.5 * trim_margin());
   if (any) trim(false);
   return any;
 }
@@ -332,9 +312,11 @@ bool PairSpherocylHooke::check_pair(int p, double skin)
   const double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
   bool near = !bounding_spheres_apart(dx, hi + radius[i] + skin, hj + radius[j]);
   if (near && (hi > 0.0 || hj > 0.0)) {
-    double pi[3], pj[3], dp[3];
-    near = !segments_apart(dx, axis[i], hi, axis[j], hj, R) &&
-        segment_closest_points(x[i], axis[i], hi, x[j], axis[j], hj, pi, pj, dp) < R * R;
+    double ai[3], aj[3], pi[3], pj[3], dp[3];
+    quat_to_axis(atom->quat[i], ai);
+    quat_to_axis(atom->quat[j], aj);
+    near = !segments_apart(dx, ai, hi, aj, hj, R) &&
+        segment_closest_points(x[i], ai, hi, x[j], aj, hj, pi, pj, dp) < R * R;
   }
   if (near == (keep[p] != 0)) return false;
   if (!near && use_history) {
@@ -752,15 +734,12 @@ double PairSpherocylHooke::single(int i, int j, int itype, int jtype, double rsq
 
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const double *radius = atom->radius, *length = avec->length, *rmass = atom->rmass;
-  // the axes of the two rods, as update_axes() would give them
-  double axes[2][3], *paxis[2] = {axes[0], axes[1]};
-  quat_to_axis(atom->quat[i], axes[0]);
-  quat_to_axis(atom->quat[j], axes[1]);
+  double *pq[2] = {atom->quat[i], atom->quat[j]};
   double *pos[2] = {x[i], x[j]}, *vel[2] = {v[i], v[j]}, *om[2] = {omega[i], omega[j]};
   const double rad[2] = {radius[i], radius[j]}, len[2] = {length[i], length[j]};
   const double mass[2] = {rmass[i], rmass[j]};
-  const ContactRod ri = contact_rod(pos, paxis, vel, om, rad, len, mass, 0);
-  const AtomRod rj = {pos, paxis, vel, om, rad, len, mass, 1};
+  const ContactRod ri = load_rod(AtomRod{pos, pq, vel, om, rad, len, mass, 0});
+  const AtomRod rj = {pos, pq, vel, om, rad, len, mass, 1};
 
   double shear_copy[SIZE_HISTORY] = {0.0, 0.0, 0.0};
   double *shear = nullptr;
@@ -887,6 +866,5 @@ void PairSpherocylHooke::write_data_all(FILE *fp)
 
 double PairSpherocylHooke::memory_usage()
 {
-  return Pair::memory_usage() + 3.0 * nmax_axis * sizeof(double) +
-      (double) nmax_count * sizeof(double);
+  return Pair::memory_usage() + (double) nmax_count * sizeof(double);
 }

@@ -76,9 +76,6 @@ class PairSpherocylHooke : public Pair {
   double *contact_count;                      // per atom, owned and ghost
   int nmax_count;
 
-  double **axis;          // space-frame rod axis of owned and ghost atoms
-  int nmax_axis;
-
   // the trimmed list (CPU): the pairs of the neighbor list whose axis segments were closer
   // than r_i + r_j + trim_skin when it was made, rebuilt with the neighbor list and when a
   // rod may have moved (centre and rotated ends) by more than trim_skin / 2 since
@@ -102,7 +99,6 @@ class PairSpherocylHooke : public Pair {
   int neighprev;
 
   void allocate();
-  void update_axes();
   bool trim_needed(bool list_rebuilt);
   void trim(bool all);
   bool check_pair(int p, double skin);

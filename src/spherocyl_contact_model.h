@@ -57,6 +57,28 @@ struct ContactRod {
   double half_length, radius, mass;
 };
 
+// the rod of an accessor r in the interface of spherocyl_contact (below), loaded once: into c
+// in place (a loop's rod of the outer loop), or returned
+template <class J> SPHEROCYL_INLINE void load_rod(const J &r, ContactRod &c)
+{
+  r.axis(c.axis);
+  for (int k = 0; k < 3; k++) {
+    c.x[k] = r.x(k);
+    c.v[k] = r.v(k);
+    c.omega[k] = r.omega(k);
+  }
+  c.half_length = r.half_length();
+  c.radius = r.radius();
+  c.mass = r.mass();
+}
+
+template <class J> SPHEROCYL_INLINE ContactRod load_rod(const J &r)
+{
+  ContactRod c;
+  load_rod(r, c);
+  return c;
+}
+
 struct ContactResult {
   ContactGeom g;
   ContactForce cf;
@@ -83,8 +105,8 @@ SPHEROCYL_INLINE bool segments_apart(const double dx[3], const double ai[3], dou
 }
 
 // One contact: i is the loop's rod, J gives rod j's data on demand (x(k), half_length(),
-// radius(), then axis(k), then v(k), omega(k), mass() only for pairs in contact), so that
-// the loops load no more than they need. shear (3 doubles, or nullptr without history) is
+// radius(), then axis(a) filling a[3], then v(k), omega(k), mass() only for pairs in
+// contact), so that the loops load no more than they need. shear (3 doubles, or nullptr without history) is
 // advanced in contact, and zeroed when the rods are apart. Returns true in contact; out then
 // holds the geometry and the force and torques, times the special-bond factor.
 template <class J>
@@ -99,7 +121,7 @@ SPHEROCYL_INLINE bool spherocyl_contact(const ContactRod &ri, const J &rj,
       !bounding_spheres_apart(dx, ri.half_length + ri.radius, hj + radj);
   double aj[3] = {0.0, 0.0, 0.0};
   if (touching) {
-    for (int k = 0; k < 3; k++) aj[k] = rj.axis(k);
+    rj.axis(aj);
     touching = (ri.half_length == 0.0 && hj == 0.0) ||
         !segments_apart(dx, ri.axis, ri.half_length, aj, hj, ri.radius + radj);
   }

@@ -2,12 +2,30 @@
 # ctest-label: kokkos
 """CPU styles and /kk styles agree per atom after 200 steps of a dense rod packing with many
 contacts (frictionless, and with a tangential spring + Coulomb friction): positions relative
-to the box, v, omega and quaternions relative to each atom's own magnitude."""
+to the box, v, omega and quaternions relative to each atom's own magnitude. With the contact
+statistics on (compute contacts/spherocyl), the pairs in contact and the contact onsets of
+every thermo step are the same numbers on both, the mean overlap agrees to the tolerance."""
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 import spherocyl_testlib as tl  # noqa: E402
+
+
+def compare_stats(a, nf):
+    """The contacts compute's columns of every thermo step, CPU against /kk."""
+    c = tl.lammpslog.read_thermo(os.path.join(a.workdir, 'log.cpu.stats'))[0]
+    g = tl.lammpslog.read_thermo(os.path.join(a.workdir, f'log.kk.stats.{nf}'))[0]
+    n, on, ov = 'c_cont[1]', 'c_cont[2]', 'c_cont[3]'
+    same = (c[n] == g[n]).all() and (c[on] == g[on]).all()
+    dov = float(abs(c[ov] - g[ov]).max() / max(abs(c[ov]).max(), 1e-300))
+    print(f'stats        neigh {nf}: contacts {c[n].astype(int).tolist()} onsets '
+          f'{c[on][-1]:g} (CPU) {g[on][-1]:g} (/kk); mean overlap relative difference {dov:.2e}')
+    if c[on][-1] <= 0 or not same or not dov < a.tol:
+        print(f'FAIL: stats neigh {nf}: contact counts differ or no onsets, or overlap '
+              f'{dov:.3e} >= {a.tol}')
+        return False
+    return True
 
 
 def main():
@@ -19,7 +37,8 @@ def main():
 
     ok = True
     for case, extra in (('frictionless', {'kt': 0.0, 'mu': 0.0}),
-                        ('friction', {'kt': 8.0e5, 'mu': 0.5})):
+                        ('friction', {'kt': 8.0e5, 'mu': 0.5}),
+                        ('stats', {'kt': 0.0, 'mu': 0.0, 'stats': 'yes'})):
         base = {'n': a.n, 'steps': a.steps, **extra}
         tl.run_lmp(a.lmp, 'in.kk_dense', a.workdir, log=f'log.cpu.{case}', echo='none',
                    variables={**base, 'out': f'dump.cpu.{case}'}, timeout=1800)
@@ -39,6 +58,8 @@ def main():
             if not worst < a.tol:
                 ok = False
                 print(f'FAIL: {case} neigh {nf}: {worst:.3e} >= {a.tol}')
+            if case == 'stats':
+                ok = compare_stats(a, nf) and ok
     return 0 if ok else 1
 
 
