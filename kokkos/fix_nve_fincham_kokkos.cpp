@@ -67,19 +67,11 @@ template <class Tag>
 void FixNVEFinchamKokkos<DeviceType>::launch(spherocyl_mask_t read, spherocyl_mask_t modify)
 {
   atomKK->sync(execution_space, read);
+  fetch_rod_views<DeviceType>(atomKK, *this);
   auto avecKK = dynamic_cast<AtomVecSpherocylKokkos *>(atom->avec);
-  x = atomKK->k_x.template view<DeviceType>();
-  v = atomKK->k_v.template view<DeviceType>();
-  omega = atomKK->k_omega.template view<DeviceType>();
-  f = atomKK->k_f.template view<DeviceType>();
-  torque = atomKK->k_torque.template view<DeviceType>();
-  rmass = atomKK->k_rmass.template view<DeviceType>();
-  radius = atomKK->k_radius.template view<DeviceType>();
   mask = atomKK->k_mask.template view<DeviceType>();
-  quat = avecKK->k_quat.template view<DeviceType>();
   half = avecKK->k_fincham_half.template view<DeviceType>();
   full = avecKK->k_fincham_full.template view<DeviceType>();
-  length = avecKK->k_length.template view<DeviceType>();
   dt = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
   ftm2v = force->ftm2v;

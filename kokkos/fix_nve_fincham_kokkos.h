@@ -15,6 +15,7 @@ FixStyle(nve/fincham/kk/host,FixNVEFinchamKokkos<LMPHostType>);
 
 #include "fix_nve_fincham.h"
 #include "spherocyl_kokkos_compat.h"
+#include "spherocyl_kokkos_views.h"
 
 namespace LAMMPS_NS {
 
@@ -46,6 +47,7 @@ template <class DeviceType> class FixNVEFinchamKokkos : public FixNVEFincham {
   KOKKOS_INLINE_FUNCTION void operator()(TagFinchamFused, const int &i) const;
 
  private:
+  template <class D, class H> friend void fetch_rod_views(AtomKokkos *, H &);
   typename KK::t_x x;
   typename KK::t_v v, omega;
   typename KK::t_f_const f, torque;

@@ -55,6 +55,22 @@ template <class DeviceType> struct SpherocylRotationViews {
   }
 };
 
+// x, v, omega, f, torque, rmass, radius, length and quat of DeviceType's memory space into
+// the members of those names of h (const or not, as h declares them); the caller syncs
+template <class DeviceType, class H> void fetch_rod_views(AtomKokkos *a, H &h)
+{
+  auto avec = dynamic_cast<AtomVecSpherocylKokkos *>(a->avec);
+  h.x = a->k_x.template view<DeviceType>();
+  h.v = a->k_v.template view<DeviceType>();
+  h.omega = a->k_omega.template view<DeviceType>();
+  h.f = a->k_f.template view<DeviceType>();
+  h.torque = a->k_torque.template view<DeviceType>();
+  h.rmass = a->k_rmass.template view<DeviceType>();
+  h.radius = a->k_radius.template view<DeviceType>();
+  h.length = avec->k_length.template view<DeviceType>();
+  h.quat = avec->k_quat.template view<DeviceType>();
+}
+
 // The fields of a contact kernel. rod(j) reads rod j on demand in the interface of
 // SpherocylKernel::spherocyl_contact (the axis from the quaternion, only where asked);
 // load_rod(rod(i)) loads the rod of the outer loop once.
@@ -68,19 +84,7 @@ template <class DeviceType> struct SpherocylContactViews {
   spherocyl_view_t<DeviceType, tdual_spherocyl_4> quat;
 
   // the views of DeviceType's memory space (the caller syncs)
-  void fetch(AtomKokkos *a)
-  {
-    auto avec = dynamic_cast<AtomVecSpherocylKokkos *>(a->avec);
-    x = a->k_x.template view<DeviceType>();
-    v = a->k_v.template view<DeviceType>();
-    omega = a->k_omega.template view<DeviceType>();
-    f = a->k_f.template view<DeviceType>();
-    torque = a->k_torque.template view<DeviceType>();
-    rmass = a->k_rmass.template view<DeviceType>();
-    radius = a->k_radius.template view<DeviceType>();
-    length = avec->k_length.template view<DeviceType>();
-    quat = avec->k_quat.template view<DeviceType>();
-  }
+  void fetch(AtomKokkos *a) { fetch_rod_views<DeviceType>(a, *this); }
 
   struct Rod {
     const SpherocylContactViews *p;
