@@ -27,10 +27,13 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "modify.h"
+#include "output.h"
 #include "spherocyl_clones.h"
 #include "spherocyl_fincham.h"
 #include "spherocyl_inertia.h"
 #include "spherocyl_math.h"
+#include "timer.h"
 #include "update.h"
 
 #include <array>
@@ -115,6 +118,17 @@ SPHEROCYL_CLONES void final_range(double *__restrict v, double *__restrict omega
       full[3 * i + k] = wf[k];
       omega[3 * i + k] = om[k];
     }
+  }
+}
+
+// final_integrate of atoms i0 <= i < i1 on a step whose full-step omega nobody sees: the
+// velocity half kick alone
+SPHEROCYL_CLONES void kick_range(double *__restrict v, const double *__restrict f,
+                                 const double *__restrict rmass, int i0, int i1, double dtf)
+{
+  for (int i = i0; i < i1; i++) {
+    const double dtfm = dtf / rmass[i];
+    for (int k = 0; k < 3; k++) v[3 * i + k] += dtfm * f[3 * i + k];
   }
 }
 
@@ -259,6 +273,20 @@ void FixNVEFincham::initial_integrate(int /*vflag*/)
 }
 
 /* ----------------------------------------------------------------------
+   whether anything can read the full-step omega and w of this step: output, a fix at
+   end_of_step, the next run (last step), a timeout ending the run. On the other steps the
+   next initial_integrate overwrites omega before anything reads it (its step uses the
+   half-step w alone), so final_integrate does only the velocity kick: the trajectory is the
+   same bit for bit. The rule of LAMMPS's VerletKokkos for fusing final and initial.
+------------------------------------------------------------------------- */
+
+bool FixNVEFincham::full_step_seen() const
+{
+  return modify->n_end_of_step > 0 || update->ntimestep == output->next ||
+      update->ntimestep >= update->laststep || timer->has_timeout();
+}
+
+/* ----------------------------------------------------------------------
    atoms created during this step (fix pour, fix deposit) have no state yet: they get the
    velocity half kick, their omega stays as given and the leap-frog starts from it at the next
    step: their omega is kept across final_range
@@ -271,6 +299,11 @@ void FixNVEFincham::final_integrate()
 
   const Arrays a = arrays_of(atom, avec);
   const double dt = update->dt, dtf = 0.5 * dt * force->ftm2v, ftm2v = force->ftm2v;
+  if (!full_step_seen()) {
+    for_each_run(nlocal, atom->mask, groupbit,
+                 [&](int i0, int i1) { kick_range(a.v, a.f, a.rmass, i0, i1, dtf); });
+    return;
+  }
   std::vector<std::pair<int, std::array<double, 3>>> kept;
   if (count_unstarted(a.half, 0, nlocal, dt) > 0)
     for (int i = 0; i < nlocal; i++)

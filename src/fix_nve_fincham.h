@@ -32,6 +32,7 @@ class FixNVEFincham : public Fix {
 
   void check_atom_style();
   int local_count() const;
+  bool full_step_seen() const;
   void start_leapfrog(int nlocal);
 };
 

@@ -336,3 +336,30 @@ TEST(FixNveFincham, FixDtResetDuringRun)
   EXPECT_LT(err, c * 1e-6 * t);
   EXPECT_GT(err, c * dt_end * dt_end * t);
 }
+
+// final_integrate does only the velocity kick on steps whose full-step omega nobody sees (no
+// output, no end-of-step fix, not the last step): output every step, output at the ends only,
+// and an end-of-step fix every step give the same state bit for bit, the leap-frog state too
+TEST(FixNveFincham, OutputIntervalDoesNotChangeTheTrajectory)
+{
+  Lammps a, b, c;
+  for (Lammps *l : {&a, &b, &c}) {
+    register_test_torque(*l);
+    one_rod(*l, 1e-4);
+    l->cmd("fix tq all test/torque align 1e-4");
+  }
+  a.cmds({"thermo 1", "run 70"});
+  b.cmds({"thermo 0", "run 70"});
+  c.cmds({"thermo 0", "fix each all print 1 \"$(step)\" screen no", "run 70"});
+  auto sa = snapshot(a), sb = snapshot(b), sc = snapshot(c);
+  for (int k = 0; k < 3; k++) {
+    EXPECT_EQ(sa[1].omega[k], sb[1].omega[k]);
+    EXPECT_EQ(sa[1].omega[k], sc[1].omega[k]);
+    EXPECT_EQ(a.fincham_full()[0][k], b.fincham_full()[0][k]);
+    EXPECT_EQ(a.fincham_half()[0][k], b.fincham_half()[0][k]);
+  }
+  for (int k = 0; k < 4; k++) {
+    EXPECT_EQ(sa[1].quat[k], sb[1].quat[k]);
+    EXPECT_EQ(sa[1].quat[k], sc[1].quat[k]);
+  }
+}
