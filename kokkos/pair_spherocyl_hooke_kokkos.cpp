@@ -309,7 +309,6 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
       count_contact(st, w, was_touching || !settings_kk.update_history, res.g.delta, ri.radius,
                     rods.radius(j));
       sums.contacts += st.contacts;
-      sums.onsets += st.onsets;
       sums.overlap += st.overlap;
       // onsets are rare: straight into the running total (sums of 1 and 1/2, exact in any
       // order), no second kernel per step

@@ -26,15 +26,15 @@ template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int STATS, int EVFLAG>
 struct TagPairSpherocylHookeCompute {};
 
 // what one force call sums over the contacts: energy and virial (EV_FLOAT) and the contact
-// statistics (SpherocylKernel::ContactStats)
+// statistics of SpherocylKernel::ContactStats but the onsets, which the kernel adds to its
+// running total directly
 struct SpherocylPairSums {
   EV_FLOAT ev;
-  double contacts = 0.0, onsets = 0.0, overlap = 0.0;
+  double contacts = 0.0, overlap = 0.0;
   KOKKOS_INLINE_FUNCTION void operator+=(const SpherocylPairSums &o)
   {
     ev += o.ev;
     contacts += o.contacts;
-    onsets += o.onsets;
     overlap += o.overlap;
   }
 };

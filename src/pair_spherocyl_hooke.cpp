@@ -61,13 +61,9 @@ SPHEROCYL_CLONES bool mark_moved(const double *__restrict x, const double *__res
   const double half2 = half * half;
   int any = 0;
   for (int i = 0; i < n; i++) {
-    const double d[3] = {x[3 * i] - x0[3 * i], x[3 * i + 1] - x0[3 * i + 1],
-                         x[3 * i + 2] - x0[3 * i + 2]};
-    const double c = q[4 * i] * q0[4 * i] + q[4 * i + 1] * q0[4 * i + 1] +
-        q[4 * i + 2] * q0[4 * i + 2] + q[4 * i + 3] * q0[4 * i + 3];
-    const double s2 = 1.0 - c * c;
-    const double b2 = length[i] * length[i] * (s2 > 0.0 ? s2 : 0.0);
-    const int m = 2.0 * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] + b2) > half2 ? 1 : 0;
+    double d2, s2;
+    displacement_parts(&x[3 * i], &x0[3 * i], &q[4 * i], &q0[4 * i], d2, s2);
+    const int m = 2.0 * (d2 + length[i] * length[i] * s2) > half2 ? 1 : 0;
     moved[i] = m;
     any |= m;
   }

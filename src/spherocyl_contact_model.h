@@ -106,9 +106,10 @@ SPHEROCYL_INLINE bool segments_apart(const double dx[3], const double ai[3], dou
 
 // One contact: i is the loop's rod, J gives rod j's data on demand (x(k), half_length(),
 // radius(), then axis(a) filling a[3], then v(k), omega(k), mass() only for pairs in
-// contact), so that the loops load no more than they need. shear (3 doubles, or nullptr without history) is
-// advanced in contact, and zeroed when the rods are apart. Returns true in contact; out then
-// holds the geometry and the force and torques, times the special-bond factor.
+// contact), so that the loops load no more than they need. shear (3 doubles, or nullptr
+// without history) is advanced in contact, and zeroed when the rods are apart. Returns true
+// in contact; out then holds the geometry and the force and torques, times the special-bond
+// factor.
 template <class J>
 SPHEROCYL_INLINE bool spherocyl_contact(const ContactRod &ri, const J &rj,
                                         const ContactCoeffs &c, const ContactSettings &s,
@@ -154,14 +155,25 @@ SPHEROCYL_INLINE bool spherocyl_contact(const ContactRod &ri, const J &rj,
 // How far any point of a rod's axis segment can have moved since a reference state (x0, q0):
 // the centre's displacement plus the largest displacement of an end by the rotation in
 // between, 2 h sin(theta/2) with cos(theta/2) = |q . q0|.
+// displacement_parts gives the two squares, d2 = |x - x0|^2 and s2 = sin^2(theta/2).
+SPHEROCYL_INLINE void displacement_parts(const double x[3], const double x0[3],
+                                         const double q[4], const double q0[4], double &d2,
+                                         double &s2)
+{
+  const double d[3] = {x[0] - x0[0], x[1] - x0[1], x[2] - x0[2]};
+  const double c = q[0] * q0[0] + q[1] * q0[1] + q[2] * q0[2] + q[3] * q0[3];
+  d2 = dot3(d, d);
+  s2 = 1.0 - c * c;
+  if (!(s2 > 0.0)) s2 = 0.0;
+}
+
 SPHEROCYL_INLINE double segment_displacement_bound(const double x[3], const double x0[3],
                                                    const double q[4], const double q0[4],
                                                    double h)
 {
-  const double d[3] = {x[0] - x0[0], x[1] - x0[1], x[2] - x0[2]};
-  const double c = q[0] * q0[0] + q[1] * q0[1] + q[2] * q0[2] + q[3] * q0[3];
-  const double s2 = 1.0 - c * c;
-  return sqrt(dot3(d, d)) + 2.0 * h * sqrt(s2 > 0.0 ? s2 : 0.0);
+  double d2, s2;
+  displacement_parts(x, x0, q, q0, d2, s2);
+  return sqrt(d2) + 2.0 * h * sqrt(s2);
 }
 
 // What the contact statistics (compute contacts/spherocyl) count of one contact seen by a
