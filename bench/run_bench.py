@@ -201,6 +201,9 @@ def summarise(results):
             s["neigh"] = statistics.median([r.get("neigh", 0) for r in ok])
             s["modify"] = statistics.median([r.get("modify", 0) for r in ok])
             s["comm"] = statistics.median([r.get("comm", 0) for r in ok])
+            # the fastest repetition: noise on a shared machine only ever adds time
+            b = max(ok, key=lambda r: r["pss"])
+            s["best"] = {k: b.get(k, 0) for k in ("pss", "pair", "neigh", "modify", "comm")}
             s["nb"] = ok[0].get("neighbors", 0) / max(ok[0]["natoms"], 1)
             s["cmd"] = ok[0]["cmd"]
         summ[key] = s
@@ -337,36 +340,46 @@ def targets(summ):
     def get(c):  # noqa: E306
         s = summ.get((4096, 1, c), {})
         return s if s.get("pss") else None
-    def cost(c, sec=None):  # noqa: E306  seconds per particle-step, whole loop or one section
+    def cost(c, sec=None, stat="median"):  # noqa: E306  s per particle-step, loop or section
         s = get(c)
         if not s:
             return None
+        if stat == "best":
+            b = s["best"]
+            return (b[sec] / 100.0 if sec else 1.0) / b["pss"]
         return (s[sec] / 100.0 if sec else 1.0) / s["pss"][0]
-    def row(what, a, b, limit):  # noqa: E306
-        if a is None or b is None or b <= 0:
+    def row(what, a, b, limit):  # noqa: E306  a, b: (case, section) of rods and reference
+        m = [cost(*a), cost(*b)]
+        x = [cost(*a, stat="best"), cost(*b, stat="best")]
+        if None in m + x or m[1] <= 0 or x[1] <= 0:
             return
-        x = a / b
-        rows.append([what, f"{x:.2f}x", f"<= {limit:g}x", "met" if x <= limit else
-                     f"missed by {x / limit:.2f}x"])
+        med, best = m[0] / m[1], x[0] / x[1]
+        status = lambda r: "met" if r <= limit else f"missed by {r / limit:.2f}x"  # noqa: E731
+        rows.append([what, f"{med:.2f}x", f"{best:.2f}x", f"<= {limit:g}x",
+                     f"{status(med)} / {status(best)}"])
     rows = []
     g = "granular"
     row("fix nve/fincham (Modify) per rod-step, xi=3, vs fix nve/sphere per sphere-step",
-        cost("rod3", "modify"), cost(g, "modify"), 1.5)
-    row("whole step, rods l=0 vs LAMMPS granular spheres", cost("rod1"), cost(g), 1.3)
-    row("whole step, rods xi=3 vs LAMMPS granular spheres", cost("rod3"), cost(g), 2.0)
+        ("rod3", "modify"), (g, "modify"), 1.5)
+    row("whole step, rods l=0 vs LAMMPS granular spheres", ("rod1",), (g,), 1.3)
+    row("whole step, rods xi=3 vs LAMMPS granular spheres", ("rod3",), (g,), 2.0)
     row("Pair per rod-step, xi=3, vs LAMMPS granular Pair per sphere-step",
-        cost("rod3", "pair"), cost(g, "pair"), 3.0)
+        ("rod3", "pair"), (g, "pair"), 3.0)
     row("Pair per rod-step, l=0, vs LAMMPS granular Pair per sphere-step",
-        cost("rod1", "pair"), cost(g, "pair"), 1.2)
-    row("rods xi=20 vs xi=3 per rod-step, packing 0.1", cost("packed20"), cost("packed3"), 3.0)
+        ("rod1", "pair"), (g, "pair"), 1.2)
+    row("rods xi=20 vs xi=3 per rod-step, packing 0.1", ("packed20",), ("packed3",), 3.0)
     if get("rod3") and get("body3"):
         x = get("rod3")["pss"][0] / get("body3")["pss"][0]
-        rows.append(["particle-steps/s, rods xi=3 over LAMMPS BODY rods xi=3", f"{x:.1f}x",
+        rows.append(["particle-steps/s, rods xi=3 over LAMMPS BODY rods xi=3", f"{x:.1f}x", "",
                      "(BODY misses end contacts)", ""])
     if rows:
-        out.append("N=4096, one core, medians of the tables above; a section's cost per "
-                   "particle-step is its share of the loop time over particle-steps/s.\n")
-        out.append(table(rows, ["target", "measured", "target", "status"]) + "\n")
+        out.append("N=4096, one core. *median*: from the medians of the tables above; "
+                   "*best*: from the fastest repetition of each case (on a shared machine "
+                   "noise only adds time, so the fastest run is the closest to the cost of "
+                   "the code itself). A section's cost per particle-step is its share of the "
+                   "loop time over particle-steps/s.\n")
+        out.append(table(rows, ["target", "median", "best", "target", "status (median / best)"])
+                   + "\n")
     else:
         out.append("Not evaluated (the rod styles did not run).\n")
     return "\n".join(out) + "\n"

@@ -39,9 +39,14 @@ static constexpr int SIZE_HISTORY = 3;
 // conservative (doc/pair_spherocyl_hooke.rst)
 static constexpr double PARALLEL_ANGLE_DEFAULT = 0.0;
 // neigh_trim auto trims a neighbor list with more pairs per atom than this: measured on the
-// benchmark gas (one core, N = 4096), trimming pays from about one listed pair per rod on
-// (xi = 3, 1.24 pairs: the pair time halves; xi = 2, 0.53 pairs: even)
-static constexpr double TRIM_AUTO_PAIRS = 1.0;
+// benchmark gas (one core, N = 4096, fastest of 3 runs of 10000 steps), trimming costs more
+// than it saves at l = 0 (0.04 pairs per rod: 1.13 s against 0.92 s) and pays from xi = 2 on
+// (0.3 - 0.5 pairs: 1.34 s against 1.51 s; xi = 3, 0.9 - 1.2 pairs: 1.78 s against 2.67 s)
+static constexpr double TRIM_AUTO_PAIRS = 0.15;
+// a check of every listed pair re-references every rod; it replaces the per-rod displacement
+// check while the list holds at most this many pairs per rod (the paper's gases: up to 2.2)
+static constexpr double RECHECK_ALL_PAIRS = 4.0;
+static constexpr double SQRT3 = 1.7320508075688772;
 // time step limits in shortest collision times: a warning above the first, an error above
 // the second (timestep_check no: a warning)
 static constexpr double DT_WARN = 0.1, DT_ERROR = 0.5;
@@ -78,6 +83,33 @@ SPHEROCYL_CLONES bool mark_moved(const double *__restrict x, const double *__res
   return any != 0;
 }
 
+// the largest |a[k] - b[k]| over n values; four lanes at a time where the compiler has
+// vector types (its max-reduction is not vectorised without -ffast-math)
+SPHEROCYL_CLONES double max_abs_diff(const double *__restrict a, const double *__restrict b,
+                                     int n)
+{
+  double r = 0.0;
+  int k = 0;
+#if defined(__GNUC__)
+  typedef double lanes __attribute__((vector_size(4 * sizeof(double))));
+  lanes m = {0.0, 0.0, 0.0, 0.0};
+  for (; k + 4 <= n; k += 4) {
+    lanes va, vb;
+    std::memcpy(&va, a + k, sizeof(lanes));
+    std::memcpy(&vb, b + k, sizeof(lanes));
+    const lanes d = va - vb, nd = vb - va;
+    const lanes ad = d > nd ? d : nd;
+    m = m > ad ? m : ad;
+  }
+  for (int l = 0; l < 4; l++) r = r > m[l] ? r : m[l];
+#endif
+  for (; k < n; k++) {
+    const double d = std::fabs(a[k] - b[k]);
+    r = r > d ? r : d;
+  }
+  return r;
+}
+
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -87,7 +119,8 @@ PairSpherocylHooke::PairSpherocylHooke(LAMMPS *lmp) :
     limit_damping(0), parallel_angle(PARALLEL_ANGLE_DEFAULT), timestep_check(1), use_history(0),
     dt(0.0), stats_flag(0), stats_peratom(0), stats_now{0.0, 0.0, 0.0}, onsets_total(0.0),
     contact_count(nullptr), nmax_count(0), trim_mode(TRIM_AUTO),
-    trim_skin(-1.0), trimmed(false), trim_builds(0), fix_dummy(nullptr),
+    trim_skin(-1.0), trimmed(false), refs_common(false), trim_hmax(0.0), trim_count{0.0, 0.0, 0.0},
+    fix_dummy(nullptr),
     fix_history(nullptr), avec(nullptr), neighprev(0)
 {
   single_enable = 1;
@@ -248,7 +281,10 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
    cannot touch: it was farther than r_i + r_j + trim_skin when it was last checked, and each
    rod has moved less than trim_skin / 2 since its own reference, which is not older. So only
    the pairs of rods that moved farther are checked again, and those rods get a new
-   reference. The neighbor list's rebuild checks all pairs. Checked on each proc for its own
+   reference. The neighbor list's rebuild checks all pairs and gives all rods one reference;
+   while they share it, one bound of all displacements (max_abs_diff) replaces the per-rod
+   check, and a short list (RECHECK_ALL_PAIRS) checks all pairs again when that bound reaches
+   trim_skin / 2, so that they share the next one too. Checked on each proc for its own
    pairs, owned and ghost rods. Forces are those of the full list bit for bit: the pairs left
    out are apart, the pairs kept keep their order.
 ------------------------------------------------------------------------- */
@@ -284,15 +320,28 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
       on = npairs > TRIM_AUTO_PAIRS * list->inum;
     }
     trimmed = on;
-    if (on) trim(true);
+    if (on) trim(TRIM_NEW_LIST);
     return on;
   }
   if (!trimmed) return false;
   const int nall = atom->nlocal + atom->nghost;
-  const bool any = nall > 0 &&
-      mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
-                 moved.data(), nall, 0.5 * trim_margin());
-  if (any) trim(false);
+  if (nall == 0) return false;
+  const double half = 0.5 * trim_margin();
+  if (refs_common) {
+    // one bound for every rod since the common reference: a point of a segment has moved by
+    // at most sqrt(3) max|dx_k| + 2 h_max sin(theta/2), and sin(theta/2) =
+    // sqrt(1 - (q.q0)^2) <= |q - q0| <= 2 max|dq_k| (unit quaternions)
+    const double bx = max_abs_diff(atom->x[0], trim_x.data(), 3 * nall);
+    const double bq = max_abs_diff(atom->quat[0], trim_q.data(), 4 * nall);
+    if (SQRT3 * bx + 4.0 * trim_hmax * bq <= half) return false;
+    if (pair_start[list->inum] <= RECHECK_ALL_PAIRS * list->inum) {
+      trim(TRIM_ALL_PAIRS);
+      return true;
+    }
+  }
+  const bool any = mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(),
+                              avec->length, moved.data(), nall, half);
+  if (any) trim(TRIM_MOVED);
   return any;
 }
 
@@ -337,7 +386,7 @@ void PairSpherocylHooke::collect_near()
 }
 
 // all: a new neighbor list (index every pair, check all); else the pairs of moved rods
-void PairSpherocylHooke::trim(bool all)
+void PairSpherocylHooke::trim(TrimScope scope)
 {
   const double skin = trim_margin();
   double **x = atom->x, **quat = atom->quat;
@@ -346,8 +395,8 @@ void PairSpherocylHooke::trim(bool all)
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  bool changed = all;
-  if (all) {
+  bool changed = scope == TRIM_NEW_LIST;
+  if (scope == TRIM_NEW_LIST) {
     trim_x.resize(3 * nall);
     trim_q.resize(4 * nall);
     moved.assign(nall, 1);
@@ -374,6 +423,11 @@ void PairSpherocylHooke::trim(bool all)
       rev_pairs[fill[firstneigh[ilist[ii]][p - pair_start[ii]] & NEIGHMASK]++] = p;
     }
     for (int p = 0; p < npairs; p++) check_pair(p, skin);
+    trim_hmax = 0.0;
+    for (int a = 0; a < nall; a++) trim_hmax = MAX(trim_hmax, 0.5 * avec->length[a]);
+  } else if (scope == TRIM_ALL_PAIRS) {
+    moved.assign(nall, 1);
+    for (int p = 0; p < pair_start[inum]; p++) changed = check_pair(p, skin) || changed;
   } else {
     for (int a = 0; a < nall; a++) {
       if (!moved[a]) continue;
@@ -392,7 +446,19 @@ void PairSpherocylHooke::trim(bool all)
     for (int k = 0; k < 4; k++) trim_q[4 * a + k] = quat[a][k];
     moved[a] = 0;
   }
-  trim_builds++;
+  refs_common = scope != TRIM_MOVED;
+  trim_count[scope] += 1.0;
+}
+
+// how often the trimmed list was made since the pair style was created: for a new neighbor
+// list, by a check of every pair, for the rods that moved
+void *PairSpherocylHooke::extract(const char *str, int &dim)
+{
+  dim = 0;
+  if (strcmp(str, "trim_new_list") == 0) return &trim_count[TRIM_NEW_LIST];
+  if (strcmp(str, "trim_all_pairs") == 0) return &trim_count[TRIM_ALL_PAIRS];
+  if (strcmp(str, "trim_moved") == 0) return &trim_count[TRIM_MOVED];
+  return nullptr;
 }
 
 /* ----------------------------------------------------------------------

@@ -45,6 +45,7 @@ class PairSpherocylHooke : public Pair {
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
+  void *extract(const char *, int &) override;
 
   // contact statistics for compute contacts/spherocyl: counted in every force call once a
   // compute asked for them (they need the contact history: a pair touching at the previous
@@ -91,7 +92,9 @@ class PairSpherocylHooke : public Pair {
   std::vector<int> rev_start, rev_pairs;   // per rod: the pairs where it is j
   std::vector<char> moved;                 // per owned and ghost rod: beyond its reference
   std::vector<double> trim_x, trim_q;      // each rod's reference position and quaternion
-  bigint trim_builds;      // trims made
+  bool refs_common;        // every rod's reference is from the same step (a full check)
+  double trim_hmax;        // largest half length, owned and ghost rods
+  double trim_count[3];    // trims made, per TrimScope (extract: trim_new_list, ...)
 
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
@@ -100,7 +103,8 @@ class PairSpherocylHooke : public Pair {
 
   void allocate();
   bool trim_needed(bool list_rebuilt);
-  void trim(bool all);
+  enum TrimScope { TRIM_NEW_LIST, TRIM_ALL_PAIRS, TRIM_MOVED };
+  void trim(TrimScope scope);
   bool check_pair(int p, double skin);
   void collect_near();
   double trim_margin() const;

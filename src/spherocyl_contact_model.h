@@ -85,11 +85,24 @@ struct ContactResult {
 };
 
 // A lower bound of the distance of the two axis segments proves them farther apart than R
-// (no contact): the bounding spheres; the slabs normal to each axis, where the component of
-// p_i - p_j along a_i is at least |dx.a_i| - h_i - h_j |a_i.a_j|; and the common normal of
-// the two lines, |dx.(a_i x a_j)| / |a_i x a_j|. Each bound holds exactly; the relative margin
-// keeps rounding from rejecting a pair that the full test would take.
+// (no contact): the bounding spheres; the distance of x_j from segment i (below); the slabs
+// normal to each axis, where the component of p_i - p_j along a_i is at least
+// |dx.a_i| - h_i - h_j |a_i.a_j|; and the common normal of the two lines,
+// |dx.(a_i x a_j)| / |a_i x a_j|. Each bound holds exactly; the relative margin keeps rounding
+// from rejecting a pair that the full test would take.
 static constexpr double PREFILTER_MARGIN = 1.0e-12;
+
+// The bound that needs only rod i's axis, so that a rejected pair never builds rod j's axis
+// from its quaternion: every point of segment j lies within h_j of x_j, so the segments are
+// at least dist(x_j, segment i) - h_j apart.
+SPHEROCYL_INLINE bool centre_far_from_segment(const double dx[3], const double ai[3], double hi,
+                                              double hj, double R)
+{
+  const double reach = hj + R * (1.0 + PREFILTER_MARGIN);
+  const double s = clamp_abs(-dot3(dx, ai), hi);    // closest point x_i + s a_i to x_j
+  const double w[3] = {dx[0] + s * ai[0], dx[1] + s * ai[1], dx[2] + s * ai[2]};
+  return dot3(w, w) >= reach * reach;
+}
 
 SPHEROCYL_INLINE bool segments_apart(const double dx[3], const double ai[3], double hi,
                                      const double aj[3], double hj, double R)
@@ -118,13 +131,15 @@ SPHEROCYL_INLINE bool spherocyl_contact(const ContactRod &ri, const J &rj,
   const double xj[3] = {rj.x(0), rj.x(1), rj.x(2)};
   const double dx[3] = {ri.x[0] - xj[0], ri.x[1] - xj[1], ri.x[2] - xj[2]};
   const double hj = rj.half_length(), radj = rj.radius();
+  const double R = ri.radius + radj;
   bool touching = factor != 0.0 &&
-      !bounding_spheres_apart(dx, ri.half_length + ri.radius, hj + radj);
+      !bounding_spheres_apart(dx, ri.half_length + ri.radius, hj + radj) &&
+      !centre_far_from_segment(dx, ri.axis, ri.half_length, hj, R);
   double aj[3] = {0.0, 0.0, 0.0};
   if (touching) {
     rj.axis(aj);
     touching = (ri.half_length == 0.0 && hj == 0.0) ||
-        !segments_apart(dx, ri.axis, ri.half_length, aj, hj, ri.radius + radj);
+        !segments_apart(dx, ri.axis, ri.half_length, aj, hj, R);
   }
   if (touching)
     touching = contact_geometry(ri.x, ri.axis, ri.half_length, ri.radius, xj, aj, hj, radj,

@@ -3,6 +3,9 @@
 // trajectories bit for bit, compute contacts/spherocyl counts each collision once, and the
 // time step check warns and stops at the documented multiples of the collision time.
 #include "lammps_fixture.h"
+#include "force.h"
+#include "lammps.h"
+#include "pair.h"
 #include "test_pair_helpers.h"
 
 #include <cmath>
@@ -13,29 +16,39 @@ using namespace SpherocylTest;
 
 namespace {
 
-// a dense gas of long rods (xi = 10) with friction: many listed pairs, few near
-void long_rod_gas(Lammps &l, const std::string &trim)
+// A gas of n rods (diameter 0.01) with friction in a periodic cube of edge L. Dense long rods
+// (xi = 10) list many pairs per rod, and the trimmed list re-checks the rods that moved;
+// dilute short rods (xi = 3) list a few, and it re-checks every pair when the common bound
+// of all displacements reaches half the skin.
+void rod_gas(Lammps &l, const std::string &trim, int n, double length, double L,
+             double skin = 0.01, const std::string &omega = "30 -20 40",
+             const std::string &temp = "3e21")
 {
+  const std::string box = std::to_string(L);
   l.cmds({"units si", "atom_style spherocyl", "atom_modify map array", "comm_modify vel yes",
-          "region b block 0 0.5 0 0.5 0 0.5", "create_box 1 b",
-          "spherocyl/create 300 type 1 region NULL seed 77 diameter 0.01 length 0.09 density 2600",
+          "region b block 0 " + box + " 0 " + box + " 0 " + box, "create_box 1 b",
+          "spherocyl/create " + std::to_string(n) +
+              " type 1 region NULL seed 77 diameter 0.01 length " + std::to_string(length) +
+              " density 2600",
           "pair_style spherocyl/hooke neigh_trim " + trim,
           "pair_coeff * * kn 2e5 en 0.8 kt 6e4 gammat 1 mu 0.4",
-          "velocity all create 3e21 5 dist gaussian mom yes", "set group all omega 30 -20 40",
-          "neighbor 0.01 bin", "neigh_modify every 1 delay 0 check yes",
+          "velocity all create " + temp + " 5 dist gaussian mom yes", "set group all omega " + omega,
+          "neighbor " + std::to_string(skin) + " bin", "neigh_modify every 1 delay 0 check yes",
           "fix 1 all nve/fincham", "timestep 2e-6", "compute cc all contacts/spherocyl",
           "thermo_style custom step c_cc[1] c_cc[2]", "run 3000"});
 }
 
-}    // namespace
-
-TEST(PairModel, TrimmedListGivesTheFullListTrajectories)
+double trims(Lammps &l, const char *kind)
 {
-  Lammps a, b;
-  long_rod_gas(a, "no");
-  long_rod_gas(b, "yes");
+  int dim = -1;
+  const void *p = l.lmp()->force->pair->extract(kind, dim);
+  return p ? *static_cast<const double *>(p) : -1.0;
+}
+
+void expect_same_trajectories(Lammps &a, Lammps &b, size_t n)
+{
   const auto sa = snapshot(a), sb = snapshot(b);
-  ASSERT_EQ(sa.size(), 300u);
+  ASSERT_EQ(sa.size(), n);
   double moved = 0.0;
   for (const auto &[tag, s] : sa) {
     const auto &t = sb.at(tag);
@@ -45,12 +58,37 @@ TEST(PairModel, TrimmedListGivesTheFullListTrajectories)
       EXPECT_EQ(s.omega[k], t.omega[k]) << tag;
     }
     for (int k = 0; k < 4; k++) EXPECT_EQ(s.quat[k], t.quat[k]) << tag;
+    moved = std::fmax(moved, std::fabs(s.v[0]));
   }
-  for (const auto &[tag, s] : sa) moved = std::fmax(moved, std::fabs(s.v[0]));
   EXPECT_GT(moved, 0.0);
   // the gas collided (the trimmed list was tested on contacts)
   EXPECT_GT(a.thermo("c_cc[2]"), 20.0);
   EXPECT_EQ(a.thermo("c_cc[2]"), b.thermo("c_cc[2]"));
+}
+
+}    // namespace
+
+TEST(PairModel, TrimmedListGivesTheFullListTrajectories)
+{
+  Lammps a, b;
+  rod_gas(a, "no", 300, 0.09, 0.5);
+  rod_gas(b, "yes", 300, 0.09, 0.5);
+  expect_same_trajectories(a, b, 300);
+  EXPECT_EQ(trims(a, "trim_new_list"), 0.0);
+  EXPECT_GT(trims(b, "trim_moved"), 10.0);
+  EXPECT_EQ(trims(b, "trim_all_pairs"), 0.0);
+}
+
+TEST(PairModel, TrimmedListOfFewPairsRechecksThemAll)
+{
+  Lammps a, b;
+  // slow centres (0.3 m/s), fast tumbling (rod ends at 10 m/s): rotation, which the neighbor
+  // list does not watch, brings most pairs into contact
+  rod_gas(a, "no", 250, 0.02, 0.2, 0.006, "600 -400 800", "3e19");
+  rod_gas(b, "yes", 250, 0.02, 0.2, 0.006, "600 -400 800", "3e19");
+  expect_same_trajectories(a, b, 250);
+  EXPECT_GT(trims(b, "trim_all_pairs"), 10.0);
+  EXPECT_GT(trims(b, "trim_new_list"), 0.0);
 }
 
 // two rods pass through one slow collision (50 steps in contact): one onset, one pair in

@@ -58,7 +58,7 @@ def run_lammps(args, workdir, name, script, nprocs):
                nprocs=nprocs, mpirun=args.mpirun, always_mpirun=True, timeout=300)
 
 
-def box_script(data, steps, dumpfile, newton="on"):
+def box_script(data, steps, dumpfile, newton="on", trim="auto"):
     return f"""units si
 newton {newton}
 atom_style spherocyl
@@ -66,17 +66,20 @@ atom_modify map array
 boundary p p p
 comm_modify vel yes
 read_data {data}
-pair_style spherocyl/hooke damping effective
+pair_style spherocyl/hooke damping effective neigh_trim {trim}
 pair_coeff * * kn 2.8e6 en 0.9 kt 8e5 gammat 5 mu 0.3
 neighbor 0.002 bin
 neigh_modify delay 0 every 1 check yes
 fix 1 all nve
 timestep 1e-6
-thermo_style custom step pe ke
+compute cc all contacts/spherocyl
+thermo_style custom step pe ke c_cc[2]
 thermo_modify format float %.17g
 run {steps}
 variable pe equal pe
+variable onsets equal c_cc[2]
 print "PE ${{pe}}"
+print "ONSETS ${{onsets}}"
 write_dump all custom {dumpfile} id x y z vx vy vz fx fy fz tqx tqy tqz modify sort id format float %.17g
 """
 
@@ -108,14 +111,9 @@ write_dump all custom {dumpfile} id x y z vx vy vz fx fy fz modify sort id forma
 """
 
 
-def main():
-    args = tl.parse_args()
-    tl.require_mpirun(args)
-    failures = []
-
-    # --- A and B: a periodic box of rods with limited initial overlaps
-    rng = np.random.default_rng(4)
-    L, n, d, l = 0.12, 80, 0.012, 0.03
+def random_rods(rng, L, n, d, l, vscale, wscale):
+    """n rods in a periodic cube of edge L, overlapping by at most 0.1 d, with Gaussian
+    velocities and angular velocities of the given scales"""
     rods = []
     while len(rods) < n:
         x = rng.uniform(-L / 2, L / 2, 3)
@@ -132,7 +130,20 @@ def main():
                 break
         if ok:
             rods.append({"x": x, "axis": a, "d": d, "l": l,
-                         "v": rng.normal(scale=0.5, size=3), "w": rng.normal(scale=30, size=3)})
+                         "v": rng.normal(scale=vscale, size=3),
+                         "w": rng.normal(scale=wscale, size=3)})
+    return rods
+
+
+def main():
+    args = tl.parse_args()
+    tl.require_mpirun(args)
+    failures = []
+
+    # --- A and B: a periodic box of rods with limited initial overlaps
+    rng = np.random.default_rng(4)
+    L, n, d, l = 0.12, 80, 0.012, 0.03
+    rods = random_rods(rng, L, n, d, l, 0.5, 30)
     box = os.path.join(args.workdir, "box.data")
     write_data(box, rods, -L / 2, L / 2)
 
@@ -166,6 +177,36 @@ def main():
                 failures.append("%s: positions differ for %s (%g m)" % (label, key, dx))
         if steps == 0 and not pes["1on"] > 0:
             failures.append("%s: no contact energy" % label)
+
+    # --- D: a sparser box (about two listed pairs per rod), centres slow and rods tumbling
+    # fast (ends at about 15 m/s): the trimmed list re-checks all its pairs whenever the
+    # common bound of all displacements reaches half the skin; 1, 2 and 4 ranks and the
+    # untrimmed list give the same trajectory
+    Ls = 0.16
+    sbox = os.path.join(args.workdir, "sparse.data")
+    write_data(sbox, random_rods(rng, Ls, n, d, l, 0.3, 600), -Ls / 2, Ls / 2)
+    dumps = {}
+    for npr, trim in ((1, "yes"), (1, "no"), (2, "yes"), (4, "yes")):
+        key = "%d%s" % (npr, trim)
+        dump = os.path.join(args.workdir, "sparse.%s.dump" % key)
+        run_lammps(args, args.workdir, "sparse" + trim, box_script(sbox, 10000, dump, "on", trim),
+                   npr)
+        dumps[key] = tl.lammpsdump.read_last(dump).data
+    ref = dumps["1yes"]
+    for key in ("1no", "2yes", "4yes"):
+        dx = np.max(np.abs(dumps[key][:, 1:4] - ref[:, 1:4]))
+        dv = np.max(np.abs(dumps[key][:, 4:7] - ref[:, 4:7]))
+        print("D: %s vs 1 rank trimmed: position diff %.3g m, velocity diff %.3g m/s"
+              % (key, dx, dv))
+        if dx > 1e-10 or dv > 1e-7:
+            failures.append("D: trajectory differs for %s (%g m, %g m/s)" % (key, dx, dv))
+    onsets = {}
+    for trim, npr in (("yes", 1), ("no", 1), ("yes", 2), ("yes", 4)):
+        with open(os.path.join(args.workdir, "log.sparse%s.%d" % (trim, npr))) as f:
+            onsets[(trim, npr)] = float([x for x in f if x.startswith("ONSETS ")][-1].split()[1])
+    print("D: collisions (contact onsets) %s" % sorted(set(onsets.values())))
+    if len(set(onsets.values())) != 1 or min(onsets.values()) < 20:
+        failures.append("D: collision counts differ or too few: %s" % onsets)
 
     # --- C: friction history through migration
     fn, kn = 5.0, 2.8e6
