@@ -294,7 +294,7 @@ template <class Fn> void PairSpherocylHooke::for_each_pair(Fn fn)
   const int inum = list->inum;
   if (trimmed) {
     for (int ii = 0; ii < inum; ii++)
-      for (int k = near_start[ii]; k < near_start[ii + 1]; k++) fn(ii, near_jj[k]);
+      for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++) fn(ii, near_jj[k]);
   } else {
     const int *ilist = list->ilist, *numneigh = list->numneigh;
     for (int ii = 0; ii < inum; ii++)
@@ -373,19 +373,17 @@ bool PairSpherocylHooke::check_pair(int p, double skin)
   return true;
 }
 
-void PairSpherocylHooke::collect_near()
+// the near pairs of row ii, in list order, into the row's own slots of near_jj
+void PairSpherocylHooke::collect_row(int ii)
 {
-  const int inum = list->inum;
-  near_start.assign(inum + 1, 0);
-  near_jj.clear();
-  for (int ii = 0; ii < inum; ii++) {
-    for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
-      if (keep[p]) near_jj.push_back(p - pair_start[ii]);
-    near_start[ii + 1] = near_jj.size();
-  }
+  int c = pair_start[ii];
+  for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
+    if (keep[p]) near_jj[c++] = p - pair_start[ii];
+  near_count[ii] = c - pair_start[ii];
 }
 
-// all: a new neighbor list (index every pair, check all); else the pairs of moved rods
+// a new neighbor list (index every pair, check all), all pairs again, or the pairs of the
+// rods that moved (and collect again only the rows where a pair changed)
 void PairSpherocylHooke::trim(TrimScope scope)
 {
   const double skin = trim_margin();
@@ -395,7 +393,6 @@ void PairSpherocylHooke::trim(TrimScope scope)
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  bool changed = scope == TRIM_NEW_LIST;
   if (scope == TRIM_NEW_LIST) {
     trim_x.resize(3 * nall);
     trim_q.resize(4 * nall);
@@ -408,6 +405,9 @@ void PairSpherocylHooke::trim(TrimScope scope)
     }
     const int npairs = pair_start[inum];
     keep.assign(npairs, 0);
+    near_jj.resize(npairs);
+    near_count.assign(inum, 0);
+    row_dirty.assign(inum, 0);
     pair_ii.resize(npairs);
     rev_start.assign(nall + 1, 0);
     for (int ii = 0; ii < inum; ii++)
@@ -423,22 +423,36 @@ void PairSpherocylHooke::trim(TrimScope scope)
       rev_pairs[fill[firstneigh[ilist[ii]][p - pair_start[ii]] & NEIGHMASK]++] = p;
     }
     for (int p = 0; p < npairs; p++) check_pair(p, skin);
+    for (int ii = 0; ii < inum; ii++) collect_row(ii);
     trim_hmax = 0.0;
     for (int a = 0; a < nall; a++) trim_hmax = MAX(trim_hmax, 0.5 * avec->length[a]);
   } else if (scope == TRIM_ALL_PAIRS) {
     moved.assign(nall, 1);
-    for (int p = 0; p < pair_start[inum]; p++) changed = check_pair(p, skin) || changed;
+    for (int ii = 0; ii < inum; ii++) {
+      bool changed = false;
+      for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
+        changed = check_pair(p, skin) || changed;
+      if (changed) collect_row(ii);
+    }
   } else {
+    dirty_rows.clear();
+    auto check = [&](int p) {
+      if (check_pair(p, skin) && !row_dirty[pair_ii[p]]) {
+        row_dirty[pair_ii[p]] = 1;
+        dirty_rows.push_back(pair_ii[p]);
+      }
+    };
     for (int a = 0; a < nall; a++) {
       if (!moved[a]) continue;
       if (row_of[a] >= 0)
-        for (int p = pair_start[row_of[a]]; p < pair_start[row_of[a] + 1]; p++)
-          changed = check_pair(p, skin) || changed;
-      for (int k = rev_start[a]; k < rev_start[a + 1]; k++)
-        changed = check_pair(rev_pairs[k], skin) || changed;
+        for (int p = pair_start[row_of[a]]; p < pair_start[row_of[a] + 1]; p++) check(p);
+      for (int k = rev_start[a]; k < rev_start[a + 1]; k++) check(rev_pairs[k]);
+    }
+    for (const int ii : dirty_rows) {
+      collect_row(ii);
+      row_dirty[ii] = 0;
     }
   }
-  if (changed) collect_near();
 
   for (int a = 0; a < nall; a++) {
     if (!moved[a]) continue;

@@ -84,8 +84,11 @@ class PairSpherocylHooke : public Pair {
   int trim_mode;
   double trim_skin;        // < 0: the neighbor skin
   bool trimmed;            // this step loops over the trimmed list
-  std::vector<int> near_start, near_jj;    // per ilist index: near_jj[near_start[ii] ...]
-  std::vector<int> pair_start;             // per ilist index: first entry in keep
+  std::vector<int> pair_start;             // per ilist index: first entry in keep, near_jj
+  std::vector<int> near_count;             // per ilist index: its near pairs, near_jj[...]
+  std::vector<int> near_jj;                // row ii's near pairs (jj) from pair_start[ii] on
+  std::vector<char> row_dirty;             // per ilist index: a pair changed this step
+  std::vector<int> dirty_rows;
   std::vector<char> keep;                  // per pair of the neighbor list: near or not
   std::vector<int> pair_ii;                // per pair: its ilist index
   std::vector<int> row_of;                 // per rod: its ilist index (-1: ghost)
@@ -106,7 +109,7 @@ class PairSpherocylHooke : public Pair {
   enum TrimScope { TRIM_NEW_LIST, TRIM_ALL_PAIRS, TRIM_MOVED };
   void trim(TrimScope scope);
   bool check_pair(int p, double skin);
-  void collect_near();
+  void collect_row(int ii);
   double trim_margin() const;
   template <class Fn> void for_each_pair(Fn fn);
   bool friction_anywhere() const;
