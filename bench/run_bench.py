@@ -319,7 +319,7 @@ def report(args, results, summ, grps, elapsed, machine, peer):
     L.append(targets(summ))
     L.append("Commands\n--------\n")
     L.append("The suite::\n\n    bench/run_bench.py " + " ".join(
-        shlex.quote(a) for a in sys.argv[1:]) + "\n")
+        shlex.quote(a) for a in getattr(args, "argv", sys.argv[1:])) + "\n")
     L.append("One run of each case (N=4096, 1 rank; data files written by ``bench/gas.py``, "
              "e.g. ``/usr/bin/python3 bench/gas.py --style body --n 4096 --xi 3 --out "
              "gas.data``)::\n")
@@ -405,6 +405,20 @@ def machine_info():
             "host": platform.node()}
 
 
+def report_again(args):
+    """The page from the stored results of the last suite (after an edit of the intro)."""
+    with open(os.path.join(args.workdir, "results.json")) as f:
+        d = json.load(f)
+    old = argparse.Namespace(**d["args"])
+    results = d["results"]
+    text = report(old, results, summarise(results), groups(old), d.get("elapsed", 0.0),
+                  d["machine"], [tuple(x) for x in d.get("peer") or []])
+    with open(args.out, "w") as f:
+        f.write(text)
+    print(f"wrote {args.out} from {len(results)} stored runs")
+    return 0
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[1])
     root = os.path.dirname(HERE)
@@ -421,7 +435,12 @@ def main():
     p.add_argument("--no-mpi", action="store_true")
     p.add_argument("--no-large", action="store_true", help="skip N=262144")
     p.add_argument("--quick", action="store_true", help="1 repetition, 1/10 of the steps")
+    p.add_argument("--report-only", action="store_true",
+                   help="write the page again from the last suite's results.json (no runs)")
     args = p.parse_args()
+    args.argv = sys.argv[1:]
+    if args.report_only:
+        return report_again(args)
     if args.quick:
         args.reps, args.steps_scale = 1, args.steps_scale * 0.1
     args.lmp = os.path.abspath(args.lmp)
@@ -459,6 +478,9 @@ def main():
             peer = [("two-rod BODY collisions", f"failed: {e}")]
         for a, b in peer:
             print(f"  BODY {a}: {b}")
+    with open(os.path.join(args.workdir, "results.json"), "w") as f:
+        json.dump({"machine": machine, "args": vars(args), "results": results,
+                   "elapsed": elapsed, "peer": peer}, f, indent=1)
     text = report(args, results, summ, grps, elapsed, machine, peer)
     os.makedirs(os.path.dirname(args.out), exist_ok=True)
     with open(args.out, "w") as f:
