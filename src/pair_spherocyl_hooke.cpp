@@ -83,8 +83,9 @@ SPHEROCYL_CLONES bool mark_moved(const double *__restrict x, const double *__res
   return any != 0;
 }
 
-// the largest |a[k] - b[k]| over n values; four lanes at a time where the compiler has
-// vector types (its max-reduction is not vectorised without -ffast-math)
+// the largest |a[k] - b[k]| over n values; eight lanes at a time where the compiler has
+// vector types (its max-reduction is not vectorised without -ffast-math); |d| by clearing
+// the sign bit
 SPHEROCYL_CLONES double max_abs_diff(const double *__restrict a, const double *__restrict b,
                                      int n)
 {
@@ -92,16 +93,23 @@ SPHEROCYL_CLONES double max_abs_diff(const double *__restrict a, const double *_
   int k = 0;
 #if defined(__GNUC__)
   typedef double lanes __attribute__((vector_size(4 * sizeof(double))));
-  lanes m = {0.0, 0.0, 0.0, 0.0};
-  for (; k + 4 <= n; k += 4) {
-    lanes va, vb;
-    std::memcpy(&va, a + k, sizeof(lanes));
-    std::memcpy(&vb, b + k, sizeof(lanes));
-    const lanes d = va - vb, nd = vb - va;
-    const lanes ad = d > nd ? d : nd;
-    m = m > ad ? m : ad;
+  typedef long long bits __attribute__((vector_size(4 * sizeof(double))));
+  const bits magnitude = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL,
+                          0x7fffffffffffffffLL};
+  lanes m0 = {0.0, 0.0, 0.0, 0.0}, m1 = m0;
+  for (; k + 8 <= n; k += 8) {
+    lanes a0, a1, b0, b1;
+    std::memcpy(&a0, a + k, sizeof(lanes));
+    std::memcpy(&a1, a + k + 4, sizeof(lanes));
+    std::memcpy(&b0, b + k, sizeof(lanes));
+    std::memcpy(&b1, b + k + 4, sizeof(lanes));
+    const lanes d0 = (lanes) ((bits) (a0 - b0) & magnitude);
+    const lanes d1 = (lanes) ((bits) (a1 - b1) & magnitude);
+    m0 = m0 > d0 ? m0 : d0;
+    m1 = m1 > d1 ? m1 : d1;
   }
-  for (int l = 0; l < 4; l++) r = r > m[l] ? r : m[l];
+  m0 = m0 > m1 ? m0 : m1;
+  for (int l = 0; l < 4; l++) r = r > m0[l] ? r : m0[l];
 #endif
   for (; k < n; k++) {
     const double d = std::fabs(a[k] - b[k]);
