@@ -127,7 +127,7 @@ PairSpherocylHooke::PairSpherocylHooke(LAMMPS *lmp) :
     limit_damping(0), parallel_angle(PARALLEL_ANGLE_DEFAULT), timestep_check(1), use_history(0),
     dt(0.0), stats_flag(0), stats_peratom(0), stats_now{0.0, 0.0, 0.0}, onsets_total(0.0),
     contact_count(nullptr), nmax_count(0), trim_mode(TRIM_AUTO),
-    trim_skin(-1.0), trimmed(false), refs_common(false), trim_hmax(0.0), trim_count{0.0, 0.0, 0.0},
+    trim_skin(-1.0), trim_s(0.0), trimmed(false), refs_common(false), trim_hmax(0.0), trim_count{0.0, 0.0, 0.0},
     fix_dummy(nullptr),
     fix_history(nullptr), avec(nullptr), neighprev(0)
 {
@@ -310,9 +310,17 @@ template <class Fn> void PairSpherocylHooke::for_each_pair(Fn fn)
   }
 }
 
+// the margin of a new trimmed list: trim_skin, or by default the neighbor skin but at most
+// half the smallest cap radius (instructions per rod-step at packing 0.1, neighbor skin
+// 9 mm: a margin of r instead of 2r saves 18 % at xi = 20, r / 2 instead of r 17 % at
+// xi = 3 and 4 % at xi = 20; pairs kept but not in contact cost more than extra re-checks)
 double PairSpherocylHooke::trim_margin() const
 {
-  return trim_skin >= 0.0 ? trim_skin : neighbor->skin;
+  if (trim_skin >= 0.0) return trim_skin;
+  const double *radius = atom->radius;
+  double rmin = std::numeric_limits<double>::max();
+  for (int a = 0; a < atom->nlocal + atom->nghost; a++) rmin = MIN(rmin, radius[a]);
+  return MIN(neighbor->skin, 0.5 * rmin);
 }
 
 // true if the trimmed list must be made again, in full (a new neighbor list) or for the
@@ -334,7 +342,7 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
   if (!trimmed) return false;
   const int nall = atom->nlocal + atom->nghost;
   if (nall == 0) return false;
-  const double half = 0.5 * trim_margin();
+  const double half = 0.5 * trim_s;
   if (refs_common) {
     // one bound for every rod since the common reference: a point of a segment has moved by
     // at most sqrt(3) max|dx_k| + 2 h_max sin(theta/2), and sin(theta/2) =
@@ -394,7 +402,8 @@ void PairSpherocylHooke::collect_row(int ii)
 // rods that moved (and collect again only the rows where a pair changed)
 void PairSpherocylHooke::trim(TrimScope scope)
 {
-  const double skin = trim_margin();
+  if (scope == TRIM_NEW_LIST) trim_s = trim_margin();
+  const double skin = trim_s;
   double **x = atom->x, **quat = atom->quat;
   const int nall = atom->nlocal + atom->nghost;
   const int inum = list->inum;

@@ -82,7 +82,8 @@ class PairSpherocylHooke : public Pair {
   // rod may have moved (centre and rotated ends) by more than trim_skin / 2 since
   enum { TRIM_NO = 0, TRIM_YES = 1, TRIM_AUTO = 2 };
   int trim_mode;
-  double trim_skin;        // < 0: the neighbor skin
+  double trim_skin;        // < 0: the default margin (trim_margin)
+  double trim_s;           // the margin of the trimmed list now
   bool trimmed;            // this step loops over the trimmed list
   std::vector<int> pair_start;             // per ilist index: first entry in keep, near_jj
   std::vector<int> near_count;             // per ilist index: its near pairs, near_jj[...]
