@@ -468,8 +468,6 @@ def main():
                     print(f"  {c:10s} rep {rep}: FAILED {r.get('error')}", flush=True)
     elapsed = time.time() - t0
     summ = summarise(results)
-    with open(os.path.join(args.workdir, "results.json"), "w") as f:
-        json.dump({"machine": machine, "args": vars(args), "results": results}, f, indent=1)
     peer = []
     if "body3" in {c for _, _, _, cs in grps for c in cs}:
         try:

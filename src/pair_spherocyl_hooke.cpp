@@ -127,9 +127,9 @@ PairSpherocylHooke::PairSpherocylHooke(LAMMPS *lmp) :
     limit_damping(0), parallel_angle(PARALLEL_ANGLE_DEFAULT), timestep_check(1), use_history(0),
     dt(0.0), stats_flag(0), stats_peratom(0), stats_now{0.0, 0.0, 0.0}, onsets_total(0.0),
     contact_count(nullptr), nmax_count(0), trim_mode(TRIM_AUTO),
-    trim_skin(-1.0), trim_s(0.0), trimmed(false), refs_common(false), trim_hmax(0.0), trim_count{0.0, 0.0, 0.0},
-    fix_dummy(nullptr),
-    fix_history(nullptr), avec(nullptr), neighprev(0)
+    trim_skin(-1.0), trim_s(0.0), trimmed(false), refs_common(false), trim_hmax(0.0),
+    trim_count{0.0, 0.0, 0.0}, fix_dummy(nullptr), fix_history(nullptr), avec(nullptr),
+    neighprev(0)
 {
   single_enable = 1;
   restartinfo = 1;

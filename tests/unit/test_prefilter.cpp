@@ -35,19 +35,6 @@ struct TestRod {
   double mass() const { return 1.0; }
 };
 
-ContactRod outer(const Rod &r)
-{
-  ContactRod c{};
-  for (int k = 0; k < 3; k++) {
-    c.x[k] = r.x[k];
-    c.axis[k] = r.a[k];
-  }
-  c.half_length = r.h;
-  c.radius = r.r;
-  c.mass = 1.0;
-  return c;
-}
-
 // distance of the axis segments and its direction (from j to i)
 double segment_distance(const Rod &i, const Rod &j, double dp[3])
 {
@@ -85,7 +72,7 @@ bool kernel_takes(const Rod &i, const Rod &j)
   const ContactCoeffs c = contact_coeffs(1.0e3, 0.9, 0.0, 0.0, 0.0);
   const ContactSettings s{0, 0, 1, 1.0e-3, 0.0};
   ContactResult out;
-  return spherocyl_contact(outer(i), TestRod{&j}, c, s, 1.0, nullptr, out);
+  return spherocyl_contact(load_rod(TestRod{&i}), TestRod{&j}, c, s, 1.0, nullptr, out);
 }
 
 }    // namespace
