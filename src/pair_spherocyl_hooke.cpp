@@ -361,32 +361,51 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
   return any;
 }
 
-// pair p of the neighbor list near (kept) or not; returns true if that changed
-bool PairSpherocylHooke::check_pair(int p, double skin)
+// whether the axis segments of rods a and b are closer than r_a + r_b + skin; aa is rod a's
+// axis (a rod that moved checks all its pairs with one axis). Exact bounds first, as in
+// spherocyl_contact: a pair they reject is farther apart than the full test would take.
+bool PairSpherocylHooke::segments_near(int a, const double aa[3], int b, double skin) const
 {
   double **x = atom->x;
   const double *radius = atom->radius, *length = avec->length;
-  const int ii = pair_ii[p], i = list->ilist[ii], jj = p - pair_start[ii];
-  const int j = list->firstneigh[i][jj] & NEIGHMASK;
-  const double hi = 0.5 * length[i], hj = 0.5 * length[j];
-  const double R = radius[i] + radius[j] + skin;
-  const double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-  bool near = !bounding_spheres_apart(dx, hi + radius[i] + skin, hj + radius[j]);
-  if (near && (hi > 0.0 || hj > 0.0)) {
-    double ai[3], aj[3], pi[3], pj[3], dp[3];
-    quat_to_axis(atom->quat[i], ai);
-    quat_to_axis(atom->quat[j], aj);
-    near = !segments_apart(dx, ai, hi, aj, hj, R) &&
-        segment_closest_points(x[i], ai, hi, x[j], aj, hj, pi, pj, dp) < R * R;
-  }
+  const double ha = 0.5 * length[a], hb = 0.5 * length[b];
+  const double R = radius[a] + radius[b] + skin;
+  const double dx[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
+  if (bounding_spheres_apart(dx, ha + radius[a] + skin, hb + radius[b])) return false;
+  if (ha == 0.0 && hb == 0.0) return true;
+  if (centre_far_from_segment(dx, aa, ha, hb, R)) return false;
+  double ab[3], pa[3], pb[3], dp[3];
+  quat_to_axis(atom->quat[b], ab);
+  return !segments_apart(dx, aa, ha, ab, hb, R) &&
+      segment_closest_points(x[a], aa, ha, x[b], ab, hb, pa, pb, dp) < R * R;
+}
+
+// pair p (row atom i, its jj-th neighbor) near or not; returns true if that changed
+bool PairSpherocylHooke::set_near(int p, int i, bool near)
+{
   if (near == (keep[p] != 0)) return false;
   if (!near && use_history) {
     // apart by more than the skin: no contact, no spring
+    const int jj = p - pair_start[pair_ii[p]];
     fix_history->firstflag[i][jj] = 0;
     for (int k = 0; k < SIZE_HISTORY; k++) fix_history->firstvalue[i][SIZE_HISTORY * jj + k] = 0.0;
   }
   keep[p] = near ? 1 : 0;
   return true;
+}
+
+// all pairs of row ii checked again; returns true if one changed
+bool PairSpherocylHooke::check_row(int ii, double skin)
+{
+  const int i = list->ilist[ii];
+  const int *jlist = list->firstneigh[i];
+  double ai[3];
+  quat_to_axis(atom->quat[i], ai);
+  bool changed = false;
+  for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
+    changed = set_near(p, i, segments_near(i, ai, jlist[p - pair_start[ii]] & NEIGHMASK, skin)) ||
+        changed;
+  return changed;
 }
 
 // the near pairs of row ii, in list order, into the row's own slots of near_jj
@@ -434,36 +453,43 @@ void PairSpherocylHooke::trim(TrimScope scope)
       }
     for (int a = 0; a < nall; a++) rev_start[a + 1] += rev_start[a];
     rev_pairs.resize(npairs);
+    rev_i.resize(npairs);
     std::vector<int> fill(rev_start.begin(), rev_start.end() - 1);
     for (int p = 0; p < npairs; p++) {
       const int ii = pair_ii[p];
-      rev_pairs[fill[firstneigh[ilist[ii]][p - pair_start[ii]] & NEIGHMASK]++] = p;
+      const int k = fill[firstneigh[ilist[ii]][p - pair_start[ii]] & NEIGHMASK]++;
+      rev_pairs[k] = p;
+      rev_i[k] = ilist[ii];
     }
-    for (int p = 0; p < npairs; p++) check_pair(p, skin);
-    for (int ii = 0; ii < inum; ii++) collect_row(ii);
+    for (int ii = 0; ii < inum; ii++) {
+      check_row(ii, skin);
+      collect_row(ii);
+    }
     trim_hmax = 0.0;
     for (int a = 0; a < nall; a++) trim_hmax = MAX(trim_hmax, 0.5 * avec->length[a]);
   } else if (scope == TRIM_ALL_PAIRS) {
     moved.assign(nall, 1);
-    for (int ii = 0; ii < inum; ii++) {
-      bool changed = false;
-      for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
-        changed = check_pair(p, skin) || changed;
-      if (changed) collect_row(ii);
-    }
+    for (int ii = 0; ii < inum; ii++)
+      if (check_row(ii, skin)) collect_row(ii);
   } else {
     dirty_rows.clear();
-    auto check = [&](int p) {
-      if (check_pair(p, skin) && !row_dirty[pair_ii[p]]) {
-        row_dirty[pair_ii[p]] = 1;
-        dirty_rows.push_back(pair_ii[p]);
+    auto mark = [&](int ii) {
+      if (!row_dirty[ii]) {
+        row_dirty[ii] = 1;
+        dirty_rows.push_back(ii);
       }
     };
+    // each moved rod checks its pairs with its own axis; the row (a = i) in list order, then
+    // the pairs where it is j, whose i comes with the pair (no walk through the list)
     for (int a = 0; a < nall; a++) {
       if (!moved[a]) continue;
-      if (row_of[a] >= 0)
-        for (int p = pair_start[row_of[a]]; p < pair_start[row_of[a] + 1]; p++) check(p);
-      for (int k = rev_start[a]; k < rev_start[a + 1]; k++) check(rev_pairs[k]);
+      if (row_of[a] >= 0 && check_row(row_of[a], skin)) mark(row_of[a]);
+      double aa[3];
+      quat_to_axis(quat[a], aa);
+      for (int k = rev_start[a]; k < rev_start[a + 1]; k++) {
+        const int p = rev_pairs[k];
+        if (set_near(p, rev_i[k], segments_near(a, aa, rev_i[k], skin))) mark(pair_ii[p]);
+      }
     }
     for (const int ii : dirty_rows) {
       collect_row(ii);

@@ -94,6 +94,7 @@ class PairSpherocylHooke : public Pair {
   std::vector<int> pair_ii;                // per pair: its ilist index
   std::vector<int> row_of;                 // per rod: its ilist index (-1: ghost)
   std::vector<int> rev_start, rev_pairs;   // per rod: the pairs where it is j
+  std::vector<int> rev_i;                  // per entry of rev_pairs: the pair's i
   std::vector<char> moved;                 // per owned and ghost rod: beyond its reference
   std::vector<double> trim_x, trim_q;      // each rod's reference position and quaternion
   bool refs_common;        // every rod's reference is from the same step (a full check)
@@ -109,7 +110,9 @@ class PairSpherocylHooke : public Pair {
   bool trim_needed(bool list_rebuilt);
   enum TrimScope { TRIM_NEW_LIST, TRIM_ALL_PAIRS, TRIM_MOVED };
   void trim(TrimScope scope);
-  bool check_pair(int p, double skin);
+  bool segments_near(int a, const double aa[3], int b, double skin) const;
+  bool set_near(int p, int i, bool near);
+  bool check_row(int ii, double skin);
   void collect_row(int ii);
   double trim_margin() const;
   template <class Fn> void for_each_pair(Fn fn);
