@@ -209,7 +209,6 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
   const ContactSettings settings = contact_settings(update_history);
 
   const int *ilist = list->ilist;
-  int **firstneigh = list->firstneigh;
   int **firsttouch = use_history ? fix_history->firstflag : nullptr;
   double **firstshear = use_history ? fix_history->firstvalue : nullptr;
 
@@ -228,13 +227,12 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
   trim_needed(rebuilt);
   int ilast = -1;
   ContactRod ri;
-  for_each_pair([&](int ii, int jj) SPHEROCYL_ALWAYS_INLINE {
+  for_each_pair([&](int ii, int jj, int jfull) SPHEROCYL_ALWAYS_INLINE {
     const int i = ilist[ii];
     if (i != ilast) {
       load_rod(atom_rod(atom, length, i), ri);
       ilast = i;
     }
-    const int jfull = firstneigh[i][jj];
     const int j = jfull & NEIGHMASK;
     const double factor_lj = special_lj[sbmask(jfull)];
     const ContactCoeffs &c = coeffs[type[i]][type[j]];
@@ -302,11 +300,15 @@ template <class Fn> void PairSpherocylHooke::for_each_pair(Fn fn)
   const int inum = list->inum;
   if (trimmed) {
     for (int ii = 0; ii < inum; ii++)
-      for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++) fn(ii, near_jj[k]);
+      for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++)
+        fn(ii, near_jj[k], near_j[k]);
   } else {
     const int *ilist = list->ilist, *numneigh = list->numneigh;
-    for (int ii = 0; ii < inum; ii++)
-      for (int jj = 0; jj < numneigh[ilist[ii]]; jj++) fn(ii, jj);
+    int **firstneigh = list->firstneigh;
+    for (int ii = 0; ii < inum; ii++) {
+      const int *jlist = firstneigh[ilist[ii]];
+      for (int jj = 0; jj < numneigh[ilist[ii]]; jj++) fn(ii, jj, jlist[jj]);
+    }
   }
 }
 
@@ -408,12 +410,17 @@ bool PairSpherocylHooke::check_row(int ii, double skin)
   return changed;
 }
 
-// the near pairs of row ii, in list order, into the row's own slots of near_jj
+// the near pairs of row ii, in list order, into the row's own slots of near_jj and near_j
+// (the force loop then reads no neighbor list entry)
 void PairSpherocylHooke::collect_row(int ii)
 {
+  const int *jlist = list->firstneigh[list->ilist[ii]];
   int c = pair_start[ii];
   for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
-    if (keep[p]) near_jj[c++] = p - pair_start[ii];
+    if (keep[p]) {
+      near_jj[c] = p - pair_start[ii];
+      near_j[c++] = jlist[p - pair_start[ii]];
+    }
   near_count[ii] = c - pair_start[ii];
 }
 
@@ -442,6 +449,7 @@ void PairSpherocylHooke::trim(TrimScope scope)
     const int npairs = pair_start[inum];
     keep.assign(npairs, 0);
     near_jj.resize(npairs);
+    near_j.resize(npairs);
     near_count.assign(inum, 0);
     row_dirty.assign(inum, 0);
     pair_ii.resize(npairs);

@@ -88,6 +88,7 @@ class PairSpherocylHooke : public Pair {
   std::vector<int> pair_start;             // per ilist index: first entry in keep, near_jj
   std::vector<int> near_count;             // per ilist index: its near pairs, near_jj[...]
   std::vector<int> near_jj;                // row ii's near pairs (jj) from pair_start[ii] on
+  std::vector<int> near_j;                 // and their neighbor list entries (j, special bits)
   std::vector<char> row_dirty;             // per ilist index: a pair changed this step
   std::vector<int> dirty_rows;
   std::vector<char> keep;                  // per pair of the neighbor list: near or not
