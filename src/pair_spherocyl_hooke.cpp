@@ -301,7 +301,7 @@ template <class Fn> void PairSpherocylHooke::for_each_pair(Fn fn)
   if (trimmed) {
     for (int ii = 0; ii < inum; ii++)
       for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++)
-        fn(ii, near_jj[k], near_j[k]);
+        fn(ii, near[k].jj, near[k].j);
   } else {
     const int *ilist = list->ilist, *numneigh = list->numneigh;
     int **firstneigh = list->firstneigh;
@@ -410,16 +410,16 @@ bool PairSpherocylHooke::check_row(int ii, double skin)
   return changed;
 }
 
-// the near pairs of row ii, in list order, into the row's own slots of near_jj and near_j
-// (the force loop then reads no neighbor list entry)
+// the near pairs of row ii, in list order, into the row's own slots of near (with their
+// neighbor list entries: the force loop reads no list row, one cache line per row)
 void PairSpherocylHooke::collect_row(int ii)
 {
   const int *jlist = list->firstneigh[list->ilist[ii]];
   int c = pair_start[ii];
   for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
     if (keep[p]) {
-      near_jj[c] = p - pair_start[ii];
-      near_j[c++] = jlist[p - pair_start[ii]];
+      near[c].jj = p - pair_start[ii];
+      near[c++].j = jlist[p - pair_start[ii]];
     }
   near_count[ii] = c - pair_start[ii];
 }
@@ -448,8 +448,7 @@ void PairSpherocylHooke::trim(TrimScope scope)
     }
     const int npairs = pair_start[inum];
     keep.assign(npairs, 0);
-    near_jj.resize(npairs);
-    near_j.resize(npairs);
+    near.resize(npairs);
     near_count.assign(inum, 0);
     row_dirty.assign(inum, 0);
     pair_ii.resize(npairs);

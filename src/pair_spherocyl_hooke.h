@@ -85,10 +85,13 @@ class PairSpherocylHooke : public Pair {
   double trim_skin;        // < 0: the default margin (trim_margin)
   double trim_s;           // the margin of the trimmed list now
   bool trimmed;            // this step loops over the trimmed list
-  std::vector<int> pair_start;             // per ilist index: first entry in keep, near_jj
-  std::vector<int> near_count;             // per ilist index: its near pairs, near_jj[...]
-  std::vector<int> near_jj;                // row ii's near pairs (jj) from pair_start[ii] on
-  std::vector<int> near_j;                 // and their neighbor list entries (j, special bits)
+  std::vector<int> pair_start;             // per ilist index: first entry in keep, near
+  std::vector<int> near_count;             // per ilist index: its near pairs, near[...]
+  struct NearPair {
+    int jj;    // index in the row of the neighbor list
+    int j;     // the list entry there (j and special bits)
+  };
+  std::vector<NearPair> near;              // row ii's near pairs from pair_start[ii] on
   std::vector<char> row_dirty;             // per ilist index: a pair changed this step
   std::vector<int> dirty_rows;
   std::vector<char> keep;                  // per pair of the neighbor list: near or not
