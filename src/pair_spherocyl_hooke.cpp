@@ -383,16 +383,16 @@ bool PairSpherocylHooke::segments_near(int a, const double aa[3], int b, double 
 }
 
 // pair p (row atom i, its jj-th neighbor) near or not; returns true if that changed
-bool PairSpherocylHooke::set_near(int p, int i, bool near)
+bool PairSpherocylHooke::set_near(int p, int i, bool is_near)
 {
-  if (near == (keep[p] != 0)) return false;
-  if (!near && use_history) {
+  if (is_near == (keep[p] != 0)) return false;
+  if (!is_near && use_history) {
     // apart by more than the skin: no contact, no spring
     const int jj = p - pair_start[pair_ii[p]];
     fix_history->firstflag[i][jj] = 0;
     for (int k = 0; k < SIZE_HISTORY; k++) fix_history->firstvalue[i][SIZE_HISTORY * jj + k] = 0.0;
   }
-  keep[p] = near ? 1 : 0;
+  keep[p] = is_near ? 1 : 0;
   return true;
 }
 

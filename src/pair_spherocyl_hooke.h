@@ -115,7 +115,7 @@ class PairSpherocylHooke : public Pair {
   enum TrimScope { TRIM_NEW_LIST, TRIM_ALL_PAIRS, TRIM_MOVED };
   void trim(TrimScope scope);
   bool segments_near(int a, const double aa[3], int b, double skin) const;
-  bool set_near(int p, int i, bool near);
+  bool set_near(int p, int i, bool is_near);
   bool check_row(int ii, double skin);
   void collect_row(int ii);
   double trim_margin() const;
