@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace SpherocylKernel;
@@ -992,5 +993,13 @@ void PairSpherocylHooke::write_data_all(FILE *fp)
 
 double PairSpherocylHooke::memory_usage()
 {
-  return Pair::memory_usage() + (double) nmax_count * sizeof(double);
+  auto bytes = [](const auto &vec) {
+    return (double) vec.capacity() * sizeof(typename std::decay_t<decltype(vec)>::value_type);
+  };
+  // the trimmed list: per pair keep, near, pair_ii, rev_pairs, rev_i; per rod the rest
+  const double trimmed_list = bytes(pair_start) + bytes(near_count) + bytes(near) +
+      bytes(row_dirty) + bytes(dirty_rows) + bytes(keep) + bytes(pair_ii) + bytes(row_of) +
+      bytes(rev_start) + bytes(rev_pairs) + bytes(rev_i) + bytes(moved) + bytes(trim_x) +
+      bytes(trim_q);
+  return Pair::memory_usage() + (double) nmax_count * sizeof(double) + trimmed_list;
 }
