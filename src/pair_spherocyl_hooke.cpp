@@ -23,6 +23,7 @@
 #include "tokenizer.h"
 #include "update.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -365,8 +366,8 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
 }
 
 // whether the axis segments of rods a and b are closer than r_a + r_b + skin; aa is rod a's
-// axis (a rod that moved checks all its pairs with one axis). Exact bounds first, as in
-// spherocyl_contact: a pair they reject is farther apart than the full test would take.
+// axis (a rod that moved checks all its pairs with one axis). The contact kernel's exact
+// pre-filter first: a pair it rejects is farther apart than the full test would take.
 bool PairSpherocylHooke::segments_near(int a, const double aa[3], int b, double skin) const
 {
   double **x = atom->x;
@@ -374,12 +375,12 @@ bool PairSpherocylHooke::segments_near(int a, const double aa[3], int b, double 
   const double ha = 0.5 * length[a], hb = 0.5 * length[b];
   const double R = radius[a] + radius[b] + skin;
   const double dx[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
-  if (bounding_spheres_apart(dx, ha + radius[a] + skin, hb + radius[b])) return false;
-  if (ha == 0.0 && hb == 0.0) return true;
-  if (centre_far_from_segment(dx, aa, ha, hb, R)) return false;
   double ab[3], pa[3], pb[3], dp[3];
-  quat_to_axis(atom->quat[b], ab);
-  return !segments_apart(dx, aa, ha, ab, hb, R) &&
+  if (!prefilter_passes(dx, aa, ha, ha + radius[a] + skin, atom_rod(atom, length, b), hb,
+                        hb + radius[b], R, ab))
+    return false;
+  // two spheres: the bounding spheres are the exact test
+  return (ha == 0.0 && hb == 0.0) ||
       segment_closest_points(x[a], aa, ha, x[b], ab, hb, pa, pb, dp) < R * R;
 }
 
@@ -397,18 +398,24 @@ bool PairSpherocylHooke::set_near(int p, int i, bool is_near)
   return true;
 }
 
-// all pairs of row ii checked again; returns true if one changed
-bool PairSpherocylHooke::check_row(int ii, double skin)
+// all pairs of row ii (ai: the axis of its rod) checked again; returns true if one changed
+bool PairSpherocylHooke::check_row(int ii, const double ai[3], double skin)
 {
   const int i = list->ilist[ii];
   const int *jlist = list->firstneigh[i];
-  double ai[3];
-  quat_to_axis(atom->quat[i], ai);
   bool changed = false;
   for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
     changed = set_near(p, i, segments_near(i, ai, jlist[p - pair_start[ii]] & NEIGHMASK, skin)) ||
         changed;
   return changed;
+}
+
+// the axis of rod a, from its quaternion
+std::array<double, 3> PairSpherocylHooke::axis_of(int a) const
+{
+  std::array<double, 3> axis;
+  quat_to_axis(atom->quat[a], axis.data());
+  return axis;
 }
 
 // the near pairs of row ii, in list order, into the row's own slots of near (with their
@@ -470,7 +477,7 @@ void PairSpherocylHooke::trim(TrimScope scope)
       rev_i[k] = ilist[ii];
     }
     for (int ii = 0; ii < inum; ii++) {
-      check_row(ii, skin);
+      check_row(ii, axis_of(ilist[ii]).data(), skin);
       collect_row(ii);
     }
     trim_hmax = 0.0;
@@ -478,7 +485,7 @@ void PairSpherocylHooke::trim(TrimScope scope)
   } else if (scope == TRIM_ALL_PAIRS) {
     moved.assign(nall, 1);
     for (int ii = 0; ii < inum; ii++)
-      if (check_row(ii, skin)) collect_row(ii);
+      if (check_row(ii, axis_of(ilist[ii]).data(), skin)) collect_row(ii);
   } else {
     dirty_rows.clear();
     auto mark = [&](int ii) {
@@ -491,12 +498,12 @@ void PairSpherocylHooke::trim(TrimScope scope)
     // the pairs where it is j, whose i comes with the pair (no walk through the list)
     for (int a = 0; a < nall; a++) {
       if (!moved[a]) continue;
-      if (row_of[a] >= 0 && check_row(row_of[a], skin)) mark(row_of[a]);
-      double aa[3];
-      quat_to_axis(quat[a], aa);
+      const auto aa = axis_of(a);
+      if (row_of[a] >= 0 && check_row(row_of[a], aa.data(), skin)) mark(row_of[a]);
       for (int k = rev_start[a]; k < rev_start[a + 1]; k++) {
         const int p = rev_pairs[k];
-        if (set_near(p, rev_i[k], segments_near(a, aa, rev_i[k], skin))) mark(pair_ii[p]);
+        if (set_near(p, rev_i[k], segments_near(a, aa.data(), rev_i[k], skin)))
+          mark(pair_ii[p]);
       }
     }
     for (const int ii : dirty_rows) {

@@ -14,6 +14,7 @@ PairStyle(spherocyl/hooke,PairSpherocylHooke);
 #include "pair.h"
 #include "spherocyl_contact_model.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -116,7 +117,8 @@ class PairSpherocylHooke : public Pair {
   void trim(TrimScope scope);
   bool segments_near(int a, const double aa[3], int b, double skin) const;
   bool set_near(int p, int i, bool is_near);
-  bool check_row(int ii, double skin);
+  bool check_row(int ii, const double ai[3], double skin);
+  std::array<double, 3> axis_of(int a) const;
   void collect_row(int ii);
   double trim_margin() const;
   template <class Fn> void for_each_pair(Fn fn);

@@ -117,6 +117,23 @@ SPHEROCYL_INLINE bool segments_apart(const double dx[3], const double ai[3], dou
   return dc * dc > Rm * Rm * dot3(c, c);    // (parallel axes: 0 > 0, no rejection)
 }
 
+// The pre-filter of one pair, in order of cost: false if an exact bound proves the axis
+// segments at least R apart (the bounding spheres of extents ext_i, ext_j, then
+// centre_far_from_segment, then segments_apart). Rod j's axis is read into aj
+// (rj.axis(aj), see spherocyl_contact) only for the pairs that the bounds needing rod i's
+// axis alone leave; aj is not written otherwise. Two spheres (no axes) pass on the bounding
+// spheres alone. The contact kernel and the trimmed list of the CPU pair style call it.
+template <class J>
+SPHEROCYL_INLINE bool prefilter_passes(const double dx[3], const double ai[3], double hi,
+                                       double ext_i, const J &rj, double hj, double ext_j,
+                                       double R, double aj[3])
+{
+  if (bounding_spheres_apart(dx, ext_i, ext_j) || centre_far_from_segment(dx, ai, hi, hj, R))
+    return false;
+  rj.axis(aj);
+  return (hi == 0.0 && hj == 0.0) || !segments_apart(dx, ai, hi, aj, hj, R);
+}
+
 // One contact: i is the loop's rod, J gives rod j's data on demand (x(k), half_length(),
 // radius(), then axis(a) filling a[3], then v(k), omega(k), mass() only for pairs in
 // contact), so that the loops load no more than they need. shear (3 doubles, or nullptr
@@ -132,15 +149,10 @@ SPHEROCYL_INLINE bool spherocyl_contact(const ContactRod &ri, const J &rj,
   const double dx[3] = {ri.x[0] - xj[0], ri.x[1] - xj[1], ri.x[2] - xj[2]};
   const double hj = rj.half_length(), radj = rj.radius();
   const double R = ri.radius + radj;
-  bool touching = factor != 0.0 &&
-      !bounding_spheres_apart(dx, ri.half_length + ri.radius, hj + radj) &&
-      !centre_far_from_segment(dx, ri.axis, ri.half_length, hj, R);
   double aj[3] = {0.0, 0.0, 0.0};
-  if (touching) {
-    rj.axis(aj);
-    touching = (ri.half_length == 0.0 && hj == 0.0) ||
-        !segments_apart(dx, ri.axis, ri.half_length, aj, hj, R);
-  }
+  bool touching = factor != 0.0 &&
+      prefilter_passes(dx, ri.axis, ri.half_length, ri.half_length + ri.radius, rj, hj,
+                       hj + radj, R, aj);
   if (touching)
     touching = contact_geometry(ri.x, ri.axis, ri.half_length, ri.radius, xj, aj, hj, radj,
                                 out.g, s.blend_sin2);

@@ -185,13 +185,15 @@ def main():
     Ls = 0.16
     sbox = os.path.join(args.workdir, "sparse.data")
     write_data(sbox, random_rods(rng, Ls, n, d, l, 0.3, 600), -Ls / 2, Ls / 2)
-    dumps = {}
+    dumps, onsets = {}, {}
     for npr, trim in ((1, "yes"), (1, "no"), (2, "yes"), (4, "yes")):
         key = "%d%s" % (npr, trim)
         dump = os.path.join(args.workdir, "sparse.%s.dump" % key)
         run_lammps(args, args.workdir, "sparse" + trim, box_script(sbox, 10000, dump, "on", trim),
                    npr)
         dumps[key] = tl.lammpsdump.read_last(dump).data
+        with open(os.path.join(args.workdir, "log.sparse%s.%d" % (trim, npr))) as f:
+            onsets[key] = float([x for x in f if x.startswith("ONSETS ")][-1].split()[1])
     ref = dumps["1yes"]
     for key in ("1no", "2yes", "4yes"):
         dx = np.max(np.abs(dumps[key][:, 1:4] - ref[:, 1:4]))
@@ -200,10 +202,6 @@ def main():
               % (key, dx, dv))
         if dx > 1e-10 or dv > 1e-7:
             failures.append("D: trajectory differs for %s (%g m, %g m/s)" % (key, dx, dv))
-    onsets = {}
-    for trim, npr in (("yes", 1), ("no", 1), ("yes", 2), ("yes", 4)):
-        with open(os.path.join(args.workdir, "log.sparse%s.%d" % (trim, npr))) as f:
-            onsets[(trim, npr)] = float([x for x in f if x.startswith("ONSETS ")][-1].split()[1])
     print("D: collisions (contact onsets) %s" % sorted(set(onsets.values())))
     if len(set(onsets.values())) != 1 or min(onsets.values()) < 20:
         failures.append("D: collision counts differ or too few: %s" % onsets)
