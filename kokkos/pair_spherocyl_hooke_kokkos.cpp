@@ -92,6 +92,7 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::init_styl
   const int n = atom->ntypes + 1;
   if ((int) k_coeffs.extent(0) != n)
     k_coeffs = decltype(k_coeffs)("pair:coeffs", n, n);
+  if ((int) k_ext_type.extent(0) != n) k_ext_type = decltype(k_ext_type)("pair:ext_type", n);
 }
 
 /* ----------------------------------------------------------------------
@@ -104,6 +105,9 @@ template <class DeviceType> double PairSpherocylHookeKokkos<DeviceType>::init_on
   const double cutone = PairSpherocylHooke::init_one(i, j);
   k_coeffs.view_host()(i, j) = k_coeffs.view_host()(j, i) = coeffs[i][j];
   k_coeffs.modify_host();
+  k_ext_type.view_host()(i) = extent_type[i];
+  k_ext_type.view_host()(j) = extent_type[j];
+  k_ext_type.modify_host();
   return cutone;
 }
 
@@ -131,6 +135,9 @@ void PairSpherocylHookeKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
 
   k_coeffs.template sync<DeviceType>();
   d_coeffs = k_coeffs.template view<DeviceType>();
+  k_ext_type.template sync<DeviceType>();
+  d_ext_type = k_ext_type.template view<DeviceType>();
+  if (neighbor->ago == 0) check_extents_kk();
 
   if (stats_peratom) {
     if ((int) k_count.extent(0) < nall) k_count = decltype(k_count)("pair:contact_count", atom->nmax);
@@ -194,6 +201,29 @@ void PairSpherocylHookeKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
   if (eflag_global) eng_vdwl += sums.ev.evdwl;
   if (vflag_global)
     for (int k = 0; k < 6; k++) virial[k] += sums.ev.v[k];
+}
+
+/* ----------------------------------------------------------------------
+   PairSpherocylHooke::check_extents() on the device: the kernel's pre-test takes l/2 + r of
+   rod j as at most the largest of its type when the run started
+------------------------------------------------------------------------- */
+
+template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::check_extents_kk()
+{
+  const auto len = rods.length;
+  const auto rad = rods.radius;
+  const auto typ = type;
+  const auto ext = d_ext_type;
+  int bad = 0;    // 1 + the last local atom beyond its type's extent; none: Max's identity
+  Kokkos::parallel_reduce(
+      Kokkos::RangePolicy<DeviceType>(0, nlocal),
+      KOKKOS_LAMBDA(const int i, int &b) {
+        if (0.5 * len(i) + rad(i) > ext(typ(i)) && i + 1 > b) b = i + 1;
+      },
+      Kokkos::Max<int>(bad));
+  if (bad <= 0) return;
+  atomKK->sync(Host, TAG_MASK | TYPE_MASK | RADIUS_MASK | SPHEROCYL_SHAPE_MASK);
+  extent_error(bad - 1);
 }
 
 /* ----------------------------------------------------------------------
@@ -262,7 +292,8 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
       a_count = d_count;
 
   const int i = d_ilist[ii];
-  const ContactRod ri = load_rod(rods.rod(i));
+  // motion read at the first contact; most rods of a gas touch nothing in a step
+  LazyContactRod<typename SpherocylContactViews<DeviceType>::Rod> ri(rods.rod(i));
   const int itype = type(i);
   const int jnum = d_numneigh[i];
 
@@ -283,7 +314,10 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
       for (int k = 0; k < 3; k++) sh[k] = d_firstshear(i, 3 * jj + k);
 
     ContactResult res;
-    const bool touching = spherocyl_contact(ri, rods.rod(j), c, settings_kk, factor_lj,
+    // rod j's extent is at most its type's (check_extents_kk): most pairs end there
+    const ExtentBoundedRod<typename SpherocylContactViews<DeviceType>::Rod> rj{
+        rods.rod(j), d_ext_type(type(j))};
+    const bool touching = spherocyl_contact(ri, rj, c, settings_kk, factor_lj,
                                             spring ? sh : nullptr, res);
     if (HISTORY) {
       if (touching != was_touching) d_firsttouch(i, jj) = touching ? 1 : 0;
@@ -306,8 +340,8 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
     const double w = pair_weight<NEIGHFLAG, NEWTON_PAIR>(j);
     if (STATS) {
       ContactStats st = {0.0, 0.0, 0.0};
-      count_contact(st, w, was_touching || !settings_kk.update_history, res.g.delta, ri.radius,
-                    rods.radius(j));
+      count_contact(st, w, was_touching || !settings_kk.update_history, res.g.delta,
+                    ri.shape().radius, rods.radius(j));
       sums.contacts += st.contacts;
       sums.overlap += st.overlap;
       // onsets are rare: straight into the running total (sums of 1 and 1/2, exact in any
@@ -319,8 +353,8 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
       }
     }
     if (EVFLAG) {
-      const double dx[3] = {ri.x[0] - rods.x(j, 0), ri.x[1] - rods.x(j, 1),
-                            ri.x[2] - rods.x(j, 2)};
+      const double *xi = ri.shape().x;
+      const double dx[3] = {xi[0] - rods.x(j, 0), xi[1] - rods.x(j, 1), xi[2] - rods.x(j, 2)};
       if (eflag_global) sums.ev.evdwl += w * cf.energy;
       if (vflag_global) {
         sums.ev.v[0] += w * dx[0] * cf.f[0];
@@ -333,6 +367,8 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
     }
   }
 
+  // a rod without contacts adds nothing: no read-modify-write (atomic with HALFTHREAD)
+  if (!ri.touched()) return;
   for (int k = 0; k < 3; k++) {
     a_f(i, k) += fi[k];
     a_torque(i, k) += ti[k];

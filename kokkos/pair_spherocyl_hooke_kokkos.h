@@ -60,6 +60,7 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   double init_one(int, int) override;
   SpherocylKernel::ContactStats contact_stats() override;
   double *contact_counts() override;
+  void check_extents_kk();    // public: it holds a device lambda (CUDA)
 
   template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int STATS, int EVFLAG>
   KOKKOS_INLINE_FUNCTION void
@@ -83,6 +84,9 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   Kokkos::DualView<SpherocylKernel::ContactCoeffs **, Kokkos::LayoutRight, DeviceType> k_coeffs;
   typename Kokkos::DualView<SpherocylKernel::ContactCoeffs **, Kokkos::LayoutRight,
                             DeviceType>::t_dev d_coeffs;
+
+  Kokkos::DualView<double *, Kokkos::LayoutRight, DeviceType> k_ext_type;
+  typename Kokkos::DualView<double *, Kokkos::LayoutRight, DeviceType>::t_dev d_ext_type;
 
   // contact statistics on the device: the last force call's sums, the onsets since counting
   // began (d_onsets_total), the contacts of each atom

@@ -226,13 +226,14 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
 
   // the loop body: pair (i, jlist[jj]) of the neighbor list; ri is rod i
   const bool rebuilt = neighbor->ago == 0;
+  if (rebuilt) check_extents();
   trim_needed(rebuilt);
   int ilast = -1;
-  ContactRod ri;
+  LazyContactRod<AtomRod> ri;    // motion read at the rod's first contact
   for_each_pair([&](int ii, int jj, int jfull) SPHEROCYL_ALWAYS_INLINE {
     const int i = ilist[ii];
     if (i != ilast) {
-      load_rod(atom_rod(atom, length, i), ri);
+      ri = LazyContactRod<AtomRod>(atom_rod(atom, length, i));
       ilast = i;
     }
     const int j = jfull & NEIGHMASK;
@@ -261,7 +262,7 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
     }
     if (stats_flag) {
       const double w = (newton_pair || j < nlocal) ? 1.0 : 0.5;
-      count_contact(stats, w, was_touching || !update_history, res.g.delta, ri.radius,
+      count_contact(stats, w, was_touching || !update_history, res.g.delta, ri.shape().radius,
                     radius[j]);
       if (stats_peratom) {
         contact_count[i] += 1.0;
@@ -762,6 +763,32 @@ void PairSpherocylHooke::init_style()
   MPI_Allreduce(local.data(), extent_type, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
   check_rods_fit_box();
   check_timestep();
+}
+
+/* ----------------------------------------------------------------------
+   the cutoffs (and the /kk kernel's pre-test, spherocyl_contact with ExtentBoundedRod) hold
+   while no rod reaches farther from its centre than the largest l/2 + r of its type when the
+   run started. Rods appear or change shape only where atoms migrate (fix pour, fix deposit,
+   fix spherocyl/shape at pre_exchange), so a check at each neighbor list build finds any.
+------------------------------------------------------------------------- */
+
+void PairSpherocylHooke::check_extents() const
+{
+  const double *radius = atom->radius, *length = avec->length;
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (0.5 * length[i] + radius[i] > extent_type[type[i]]) extent_error(i);
+}
+
+void PairSpherocylHooke::extent_error(int i) const
+{
+  const int t = atom->type[i];
+  error->one(FLERR, "Pair style spherocyl/hooke: atom {} of type {} reaches l/2 + r = {:.8g} "
+             "from its centre, beyond the largest extent {:.8g} of type {} when the run "
+             "started, which set the pair cutoffs: its contacts would be missed. Give atoms "
+             "inserted during a run their shape with fix spherocyl/shape (it checks the "
+             "cutoffs), or create an atom of that size and type before the run", atom->tag[i], t,
+             0.5 * avec->length[i] + atom->radius[i], extent_type[t], t);
 }
 
 /* ----------------------------------------------------------------------

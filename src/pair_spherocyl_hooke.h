@@ -125,6 +125,8 @@ class PairSpherocylHooke : public Pair {
   bool friction_anywhere() const;
   bool history_needed() const;
   void check_rods_fit_box();
+  void check_extents() const;
+  void extent_error(int i) const;
   void check_timestep();
   SpherocylKernel::ContactSettings contact_settings(int update_history) const;
   std::vector<std::string> read_parameter_set(const std::string &, const std::string &);

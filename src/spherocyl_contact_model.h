@@ -57,19 +57,29 @@ struct ContactRod {
   double half_length, radius, mass;
 };
 
-// the rod of an accessor r in the interface of spherocyl_contact (below), loaded once: into c
-// in place (a loop's rod of the outer loop), or returned
-template <class J> SPHEROCYL_INLINE void load_rod(const J &r, ContactRod &c)
+// the rod of an accessor r in the interface of spherocyl_contact (below): its shape (what
+// every pair reads) and its motion (what only pairs in contact read), into c in place
+template <class J> SPHEROCYL_INLINE void load_rod_shape(const J &r, ContactRod &c)
 {
   r.axis(c.axis);
+  for (int k = 0; k < 3; k++) c.x[k] = r.x(k);
+  c.half_length = r.half_length();
+  c.radius = r.radius();
+}
+
+template <class J> SPHEROCYL_INLINE void load_rod_motion(const J &r, ContactRod &c)
+{
   for (int k = 0; k < 3; k++) {
-    c.x[k] = r.x(k);
     c.v[k] = r.v(k);
     c.omega[k] = r.omega(k);
   }
-  c.half_length = r.half_length();
-  c.radius = r.radius();
   c.mass = r.mass();
+}
+
+template <class J> SPHEROCYL_INLINE void load_rod(const J &r, ContactRod &c)
+{
+  load_rod_shape(r, c);
+  load_rod_motion(r, c);
 }
 
 template <class J> SPHEROCYL_INLINE ContactRod load_rod(const J &r)
@@ -77,6 +87,40 @@ template <class J> SPHEROCYL_INLINE ContactRod load_rod(const J &r)
   ContactRod c;
   load_rod(r, c);
   return c;
+}
+
+// The rod of an outer loop that loads its motion at its first contact: in a dilute gas most
+// rods touch nothing in a step, and their velocities, spins and masses need not be read
+// (on a GPU a third of the pair kernel's memory traffic). touched(): whether any pair of
+// this rod was in contact, so that forces and torques of rods without contacts need no
+// write either. A loaded ContactRod (load_rod) serves spherocyl_contact the same way.
+template <class I> struct LazyContactRod {
+  ContactRod c;
+  I src;
+  bool motion = false;
+  LazyContactRod() = default;
+  SPHEROCYL_INLINE explicit LazyContactRod(const I &r) : src(r) { load_rod_shape(r, c); }
+  SPHEROCYL_INLINE const ContactRod &shape() const { return c; }
+  SPHEROCYL_INLINE const ContactRod &moving()
+  {
+    if (!motion) {
+      load_rod_motion(src, c);
+      motion = true;
+    }
+    return c;
+  }
+  SPHEROCYL_INLINE bool touched() const { return motion; }
+};
+
+SPHEROCYL_INLINE const ContactRod &rod_shape(const ContactRod &r) { return r; }
+SPHEROCYL_INLINE const ContactRod &rod_moving(const ContactRod &r) { return r; }
+template <class I> SPHEROCYL_INLINE const ContactRod &rod_shape(const LazyContactRod<I> &r)
+{
+  return r.shape();
+}
+template <class I> SPHEROCYL_INLINE const ContactRod &rod_moving(LazyContactRod<I> &r)
+{
+  return r.moving();
 }
 
 struct ContactResult {
@@ -95,13 +139,49 @@ static constexpr double PREFILTER_MARGIN = 1.0e-12;
 // The bound that needs only rod i's axis, so that a rejected pair never builds rod j's axis
 // from its quaternion: every point of segment j lies within h_j of x_j, so the segments are
 // at least dist(x_j, segment i) - h_j apart.
-SPHEROCYL_INLINE bool centre_far_from_segment(const double dx[3], const double ai[3], double hi,
-                                              double hj, double R)
+// x_j at least reach from segment i
+SPHEROCYL_INLINE bool centre_beyond(const double dx[3], const double ai[3], double hi,
+                                    double reach)
 {
-  const double reach = hj + R * (1.0 + PREFILTER_MARGIN);
   const double s = clamp_abs(-dot3(dx, ai), hi);    // closest point x_i + s a_i to x_j
   const double w[3] = {dx[0] + s * ai[0], dx[1] + s * ai[1], dx[2] + s * ai[2]};
   return dot3(w, w) >= reach * reach;
+}
+
+SPHEROCYL_INLINE bool centre_far_from_segment(const double dx[3], const double ai[3], double hi,
+                                              double hj, double R)
+{
+  return centre_beyond(dx, ai, hi, hj + R * (1.0 + PREFILTER_MARGIN));
+}
+
+// Rod j with an upper bound ext_max of its extent h_j + r_j (the largest of its type, which
+// sets the pair cutoff): spherocyl_contact tries the bounds that need rod i's axis alone with
+// it first, so that most listed pairs of a gas are rejected before rod j's shape is read.
+template <class J> struct ExtentBoundedRod {
+  J r;
+  double ext_max;
+  SPHEROCYL_INLINE double x(int k) const { return r.x(k); }
+  SPHEROCYL_INLINE double half_length() const { return r.half_length(); }
+  SPHEROCYL_INLINE double radius() const { return r.radius(); }
+  SPHEROCYL_INLINE void axis(double a[3]) const { r.axis(a); }
+  SPHEROCYL_INLINE double v(int k) const { return r.v(k); }
+  SPHEROCYL_INLINE double omega(int k) const { return r.omega(k); }
+  SPHEROCYL_INLINE double mass() const { return r.mass(); }
+};
+template <class J> struct is_extent_bounded {
+  static constexpr bool value = false;
+};
+template <class J> struct is_extent_bounded<ExtentBoundedRod<J>> {
+  static constexpr bool value = true;
+};
+
+// With ext_j <= ext_max: the bounding spheres, and x_j farther than ext_max + r_i (times the
+// margin) from segment i, prove the segments at least r_i + r_j apart.
+SPHEROCYL_INLINE bool apart_by_extent_bound(const double dx[3], const double ai[3], double hi,
+                                            double ri, double ext_max)
+{
+  return bounding_spheres_apart(dx, hi + ri, ext_max) ||
+      centre_beyond(dx, ai, hi, (ext_max + ri) * (1.0 + PREFILTER_MARGIN));
 }
 
 SPHEROCYL_INLINE bool segments_apart(const double dx[3], const double ai[3], double hi,
@@ -134,33 +214,43 @@ SPHEROCYL_INLINE bool prefilter_passes(const double dx[3], const double ai[3], d
   return (hi == 0.0 && hj == 0.0) || !segments_apart(dx, ai, hi, aj, hj, R);
 }
 
-// One contact: i is the loop's rod, J gives rod j's data on demand (x(k), half_length(),
+// One contact: i is the loop's rod (a loaded ContactRod, or a LazyContactRod whose motion is
+// read here for pairs in contact only), J gives rod j's data on demand (x(k), half_length(),
 // radius(), then axis(a) filling a[3], then v(k), omega(k), mass() only for pairs in
 // contact), so that the loops load no more than they need. shear (3 doubles, or nullptr
 // without history) is advanced in contact, and zeroed when the rods are apart. Returns true
 // in contact; out then holds the geometry and the force and torques, times the special-bond
 // factor.
-template <class J>
-SPHEROCYL_INLINE bool spherocyl_contact(const ContactRod &ri, const J &rj,
-                                        const ContactCoeffs &c, const ContactSettings &s,
-                                        double factor, double *shear, ContactResult &out)
+template <class RI, class J>
+SPHEROCYL_INLINE bool spherocyl_contact(RI &&rod_i, const J &rj, const ContactCoeffs &c,
+                                        const ContactSettings &s, double factor, double *shear,
+                                        ContactResult &out)
 {
+  const ContactRod &gi = rod_shape(rod_i);
   const double xj[3] = {rj.x(0), rj.x(1), rj.x(2)};
-  const double dx[3] = {ri.x[0] - xj[0], ri.x[1] - xj[1], ri.x[2] - xj[2]};
+  const double dx[3] = {gi.x[0] - xj[0], gi.x[1] - xj[1], gi.x[2] - xj[2]};
+  if constexpr (is_extent_bounded<J>::value) {
+    if (factor == 0.0 ||
+        apart_by_extent_bound(dx, gi.axis, gi.half_length, gi.radius, rj.ext_max)) {
+      if (shear) shear[0] = shear[1] = shear[2] = 0.0;
+      return false;
+    }
+  }
   const double hj = rj.half_length(), radj = rj.radius();
-  const double R = ri.radius + radj;
+  const double R = gi.radius + radj;
   double aj[3] = {0.0, 0.0, 0.0};
   bool touching = factor != 0.0 &&
-      prefilter_passes(dx, ri.axis, ri.half_length, ri.half_length + ri.radius, rj, hj,
+      prefilter_passes(dx, gi.axis, gi.half_length, gi.half_length + gi.radius, rj, hj,
                        hj + radj, R, aj);
   if (touching)
-    touching = contact_geometry(ri.x, ri.axis, ri.half_length, ri.radius, xj, aj, hj, radj,
+    touching = contact_geometry(gi.x, gi.axis, gi.half_length, gi.radius, xj, aj, hj, radj,
                                 out.g, s.blend_sin2);
   if (!touching) {
     if (shear) shear[0] = shear[1] = shear[2] = 0.0;
     return false;
   }
 
+  const ContactRod &ri = rod_moving(rod_i);
   const double vj[3] = {rj.v(0), rj.v(1), rj.v(2)};
   const double wj[3] = {rj.omega(0), rj.omega(1), rj.omega(2)};
   const double mj = rj.mass();

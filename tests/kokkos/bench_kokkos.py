@@ -7,7 +7,7 @@ kernel of one short run per case at N = n^3 with Nsight Compute (ncu, gpu__time_
 and prints the split per time step.
 
   bench_kokkos.py --lmp build/lmp --workdir DIR [--sizes 32:2000,64:1000,128:400,200:200]
-                  [--ncu 64:100]
+                  [--ncu 64:100] [--stats]
 """
 import argparse
 import collections
@@ -61,7 +61,7 @@ def kernel_label(name):
     return (kind.group(1) + " " if kind else "") + label
 
 
-def ncu_split(lmp, workdir, kk, neigh, n, steps, style):
+def ncu_split(lmp, workdir, kk, neigh, n, steps, style, stats):
     """Per-kernel GPU time of one run (ncu --csv --page raw): {label: (launches, total ms)}."""
     ncu = shutil.which('ncu')
     if ncu is None:
@@ -70,7 +70,7 @@ def ncu_split(lmp, workdir, kk, neigh, n, steps, style):
            '--kernel-name-base', 'demangled', lmp, '-in', 'in.kk_gas', '-log', 'none',
            '-screen', 'none', '-echo', 'none'] + kk + \
         ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off', '-var', 'n', str(n), '-var', 'steps',
-         str(steps), '-var', 'style', style]
+         str(steps), '-var', 'style', style, '-var', 'stats', str(stats)]
     r = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=1800)
     text = r.stdout[r.stdout.find('"ID"'):] if '"ID"' in r.stdout else ''
     rows = list(csv.reader(io.StringIO(text)))
@@ -99,6 +99,8 @@ def main():
     ap.add_argument('--sizes', default='32:2000,64:1000,128:400,200:200')
     ap.add_argument('--cases', default='rod:half,rod:full,sphere:half')
     ap.add_argument('--ncu', default=None, help='n:steps of the per-kernel split (ncu)')
+    ap.add_argument('--stats', action='store_true',
+                    help='rods count their contacts (compute contacts/spherocyl)')
     a = ap.parse_args()
     a.lmp = os.path.abspath(a.lmp)
     kk = tl.kokkos_args(a.lmp)
@@ -126,7 +128,8 @@ def main():
             mon.start()
             tl.run_lmp(a.lmp, 'in.kk_gas', a.workdir, log=log, echo='none', timeout=1800,
                        extra=kk + ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off'],
-                       variables={'n': n, 'steps': steps, 'style': style})
+                       variables={'n': n, 'steps': steps, 'style': style,
+                                  'stats': int(a.stats)})
             mon.stop = True
             mon.join()
             t, s, natoms = loop_time(os.path.join(a.workdir, log))
@@ -136,7 +139,7 @@ def main():
         n, steps = map(int, a.ncu.split(':'))
         for case in a.cases.split(','):
             style, neigh = case.split(':')
-            split = ncu_split(a.lmp, a.workdir, kk, neigh, n, steps, style)
+            split = ncu_split(a.lmp, a.workdir, kk, neigh, n, steps, style, int(a.stats))
             if not split:
                 continue
             total = sum(v[1] for v in split.values())

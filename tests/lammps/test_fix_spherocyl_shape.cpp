@@ -235,6 +235,19 @@ TEST(FixSpherocylShape, PairCutoffTooShortIsAnError)
   EXPECT_HAS(err, "create a rod of this size and type first");
 }
 
+// without fix spherocyl/shape, fix pour inserts spheres of its own diameter: wider than the
+// rods present at the start, whose extent set the pair cutoffs; the pair style stops at the
+// neighbor list build after the insertion instead of missing their contacts
+TEST(FixSpherocylShape, InsertedAtomBeyondTheCutoffIsAnError)
+{
+  Lammps l;
+  pour_setup(l, "fix 1 rods nve", "", true, false, "0.06");
+  const std::string err = l.error_of("run 10");
+  EXPECT_HAS(err, "of type 1 reaches l/2 + r = 0.03 from its centre, beyond the largest "
+                  "extent 0.026 of type 1");
+  EXPECT_HAS(err, "fix spherocyl/shape");
+}
+
 TEST(FixSpherocylShape, BadInput)
 {
   auto err = [](const std::string &line) {
