@@ -352,9 +352,14 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
     // one bound for every rod since the common reference: a point of a segment has moved by
     // at most sqrt(3) max|dx_k| + 2 h_max sin(theta/2), and sin(theta/2) =
     // sqrt(1 - (q.q0)^2) <= |q - q0| <= 2 max|dq_k| (unit quaternions)
-    const double bx = max_abs_diff(atom->x[0], trim_x.data(), 3 * nall);
-    const double bq = max_abs_diff(atom->quat[0], trim_q.data(), 4 * nall);
-    if (SQRT3 * bx + 4.0 * trim_hmax * bq <= half) return false;
+    // on one proc every ghost is a periodic image of an owned rod: while the box is the
+    // reference's, the owned rods bound it too, up to the rounding of the image shift
+    const bool owned_only = comm->nprocs == 1 && same_box(trim_box);
+    const int n = owned_only ? atom->nlocal : nall;
+    const double slack = owned_only ? image_rounding() : 0.0;
+    const double bx = max_abs_diff(atom->x[0], trim_x.data(), 3 * n);
+    const double bq = max_abs_diff(atom->quat[0], trim_q.data(), 4 * n);
+    if (SQRT3 * bx + 4.0 * trim_hmax * bq <= half - slack) return false;
     if (pair_start[list->inum] <= RECHECK_ALL_PAIRS * list->inum) {
       trim(TRIM_ALL_PAIRS);
       return true;
@@ -364,6 +369,30 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
                               avec->length, moved.data(), nall, half);
   if (any) trim(TRIM_MOVED);
   return any;
+}
+
+// the box bounds and tilts
+void PairSpherocylHooke::box_of(std::array<double, 9> &b) const
+{
+  b = {domain->boxlo[0], domain->boxlo[1], domain->boxlo[2], domain->boxhi[0],
+       domain->boxhi[1], domain->boxhi[2], domain->xy,       domain->xz,
+       domain->yz};
+}
+
+bool PairSpherocylHooke::same_box(const std::array<double, 9> &b) const
+{
+  std::array<double, 9> now;
+  box_of(now);
+  return now == b;
+}
+
+// how far an image's displacement can differ from its rod's: x + shift rounds twice
+double PairSpherocylHooke::image_rounding() const
+{
+  double big = 0.0;
+  for (int k = 0; k < 3; k++)
+    big = MAX(big, MAX(std::fabs(domain->boxlo[k]), std::fabs(domain->boxhi[k])));
+  return 8.0 * std::numeric_limits<double>::epsilon() * 2.0 * big;
 }
 
 // whether the axis segments of rods a and b are closer than r_a + r_b + skin; aa is rod a's
@@ -520,6 +549,7 @@ void PairSpherocylHooke::trim(TrimScope scope)
     moved[a] = 0;
   }
   refs_common = scope != TRIM_MOVED;
+  if (refs_common) box_of(trim_box);
   trim_count[scope] += 1.0;
 }
 

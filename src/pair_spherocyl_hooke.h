@@ -102,6 +102,7 @@ class PairSpherocylHooke : public Pair {
   std::vector<int> rev_i;                  // per entry of rev_pairs: the pair's i
   std::vector<char> moved;                 // per owned and ghost rod: beyond its reference
   std::vector<double> trim_x, trim_q;      // each rod's reference position and quaternion
+  std::array<double, 9> trim_box{};        // the box when the rods took a common reference
   bool refs_common;        // every rod's reference is from the same step (a full check)
   double trim_hmax;        // largest half length, owned and ghost rods
   double trim_count[3];    // trims made, per TrimScope (extract: trim_new_list, ...)
@@ -116,6 +117,9 @@ class PairSpherocylHooke : public Pair {
   enum TrimScope { TRIM_NEW_LIST, TRIM_ALL_PAIRS, TRIM_MOVED };
   void trim(TrimScope scope);
   bool segments_near(int a, const double aa[3], int b, double skin) const;
+  void box_of(std::array<double, 9> &b) const;
+  bool same_box(const std::array<double, 9> &b) const;
+  double image_rounding() const;
   bool set_near(int p, int i, bool is_near);
   bool check_row(int ii, const double ai[3], double skin);
   std::array<double, 3> axis_of(int a) const;

@@ -22,7 +22,7 @@ namespace {
 // of all displacements reaches half the skin.
 void rod_gas(Lammps &l, const std::string &trim, int n, double length, double L,
              double skin = 0.01, const std::string &omega = "30 -20 40",
-             const std::string &temp = "3e21")
+             const std::string &temp = "3e21", const std::string &extra = "")
 {
   const std::string box = std::to_string(L);
   l.cmds({"units si", "atom_style spherocyl", "atom_modify map array", "comm_modify vel yes",
@@ -35,7 +35,7 @@ void rod_gas(Lammps &l, const std::string &trim, int n, double length, double L,
           "velocity all create " + temp + " 5 dist gaussian mom yes", "set group all omega " + omega,
           "neighbor " + std::to_string(skin) + " bin", "neigh_modify every 1 delay 0 check yes",
           "fix 1 all nve/fincham", "timestep 2e-6", "compute cc all contacts/spherocyl",
-          "thermo_style custom step c_cc[1] c_cc[2]", "run 3000"});
+          "thermo_style custom step c_cc[1] c_cc[2]", extra, "run 3000"});
 }
 
 double trims(Lammps &l, const char *kind)
@@ -89,6 +89,19 @@ TEST(PairModel, TrimmedListOfFewPairsRechecksThemAll)
   expect_same_trajectories(a, b, 250);
   EXPECT_GT(trims(b, "trim_all_pairs"), 10.0);
   EXPECT_GT(trims(b, "trim_new_list"), 0.0);
+}
+
+// the same while the box shrinks: on one proc the common bound comes from the owned rods
+// alone only while the box is the reference's (its ghosts are then fixed images of them)
+TEST(PairModel, TrimmedListUnderABoxThatDeforms)
+{
+  Lammps a, b;
+  const std::string deform = "fix d all deform 1 x final 0 0.17 y final 0 0.17 z final 0 0.17 "
+                             "remap x";
+  rod_gas(a, "no", 250, 0.02, 0.2, 0.006, "600 -400 800", "3e19", deform);
+  rod_gas(b, "yes", 250, 0.02, 0.2, 0.006, "600 -400 800", "3e19", deform);
+  expect_same_trajectories(a, b, 250);
+  EXPECT_GT(trims(b, "trim_all_pairs"), 10.0);
 }
 
 // two rods pass through one slow collision (50 steps in contact): one onset, one pair in
