@@ -17,6 +17,7 @@
 #include "neigh_request.h"
 #include "neighbor.h"
 #include "spherocyl_contact_model.h"
+#include "spherocyl_inertia.h"
 #include "spherocyl_math.h"
 #include "update.h"
 
@@ -218,7 +219,7 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::check_ext
   Kokkos::parallel_reduce(
       Kokkos::RangePolicy<DeviceType>(0, nlocal),
       KOKKOS_LAMBDA(const int i, int &b) {
-        if (0.5 * len(i) + rad(i) > ext(typ(i)) && i + 1 > b) b = i + 1;
+        if (rod_extent(rad(i), len(i)) > ext(typ(i)) && i + 1 > b) b = i + 1;
       },
       Kokkos::Max<int>(bad));
   if (bad <= 0) return;

@@ -17,6 +17,7 @@
 #include "pair.h"
 #include "random_park.h"
 #include "spherocyl_guards.h"
+#include "spherocyl_inertia.h"
 #include "spherocyl_math.h"
 #include "spherocyl_orient.h"
 
@@ -177,7 +178,8 @@ void FixSpherocylShape::check_pair_cutoff()
   std::vector<double> ext_local(ntypes + 1, 0.0), ext(ntypes + 1, 0.0);
   for (int i = 0; i < atom->nlocal; i++)
     ext_local[atom->type[i]] =
-        MAX(ext_local[atom->type[i]], 0.5 * avec->length[i] + atom->radius[i]);
+        MAX(ext_local[atom->type[i]],
+            SpherocylKernel::rod_extent(atom->radius[i], avec->length[i]));
   MPI_Allreduce(ext_local.data(), ext.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
   const double ext_new = shape_extent();
   ext[itype] = MAX(ext[itype], ext_new);

@@ -20,6 +20,7 @@
 #include "spherocyl_atom_rod.h"
 #include "spherocyl_clones.h"
 #include "spherocyl_coeffs.h"
+#include "spherocyl_inertia.h"
 #include "tokenizer.h"
 #include "update.h"
 
@@ -789,7 +790,7 @@ void PairSpherocylHooke::init_style()
   const double *radius = atom->radius, *length = avec->length;
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++)
-    local[type[i]] = MAX(local[type[i]], 0.5 * length[i] + radius[i]);
+    local[type[i]] = MAX(local[type[i]], rod_extent(radius[i], length[i]));
   MPI_Allreduce(local.data(), extent_type, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
   check_rods_fit_box();
   check_timestep();
@@ -807,7 +808,7 @@ void PairSpherocylHooke::check_extents() const
   const double *radius = atom->radius, *length = avec->length;
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++)
-    if (0.5 * length[i] + radius[i] > extent_type[type[i]]) extent_error(i);
+    if (rod_extent(radius[i], length[i]) > extent_type[type[i]]) extent_error(i);
 }
 
 void PairSpherocylHooke::extent_error(int i) const
@@ -818,7 +819,7 @@ void PairSpherocylHooke::extent_error(int i) const
              "started, which set the pair cutoffs: its contacts would be missed. Give atoms "
              "inserted during a run their shape with fix spherocyl/shape (it checks the "
              "cutoffs), or create an atom of that size and type before the run", atom->tag[i], t,
-             0.5 * avec->length[i] + atom->radius[i], extent_type[t], t);
+             rod_extent(atom->radius[i], avec->length[i]), extent_type[t], t);
 }
 
 /* ----------------------------------------------------------------------

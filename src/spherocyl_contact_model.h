@@ -136,9 +136,6 @@ struct ContactResult {
 // from rejecting a pair that the full test would take.
 static constexpr double PREFILTER_MARGIN = 1.0e-12;
 
-// The bound that needs only rod i's axis, so that a rejected pair never builds rod j's axis
-// from its quaternion: every point of segment j lies within h_j of x_j, so the segments are
-// at least dist(x_j, segment i) - h_j apart.
 // x_j at least reach from segment i
 SPHEROCYL_INLINE bool centre_beyond(const double dx[3], const double ai[3], double hi,
                                     double reach)
@@ -148,6 +145,9 @@ SPHEROCYL_INLINE bool centre_beyond(const double dx[3], const double ai[3], doub
   return dot3(w, w) >= reach * reach;
 }
 
+// The bound that needs only rod i's axis, so that a rejected pair never builds rod j's axis
+// from its quaternion: every point of segment j lies within h_j of x_j, so the segments are
+// at least dist(x_j, segment i) - h_j apart.
 SPHEROCYL_INLINE bool centre_far_from_segment(const double dx[3], const double ai[3], double hi,
                                               double hj, double R)
 {

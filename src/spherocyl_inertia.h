@@ -14,6 +14,12 @@ namespace SpherocylKernel {
 
 static constexpr double PI = 3.14159265358979323846;
 
+// How far the surface reaches from the centre: l/2 + r (the bounding sphere's radius).
+SPHEROCYL_INLINE double rod_extent(double r, double l)
+{
+  return 0.5 * l + r;
+}
+
 SPHEROCYL_INLINE double volume(double r, double l)
 {
   return PI * r * r * l + 4.0 / 3.0 * PI * r * r * r;
