@@ -56,6 +56,12 @@ static constexpr double DT_WARN = 0.1, DT_ERROR = 0.5;
 
 namespace {
 
+// a rod's axis from a quaternion, read when the pre-filter asks for it
+struct QuatAxis {
+  const double *q;
+  void axis(double a[3]) const { quat_to_axis(q, a); }
+};
+
 // moved[i] = 1 for the rods whose axis segment may have moved farther than half since its
 // reference (x0, q0); true if any did. Flat arrays (LAMMPS allocates per-atom arrays
 // contiguously): the check of every rod every step vectorises.
@@ -397,22 +403,28 @@ double PairSpherocylHooke::image_rounding() const
 }
 
 // whether the axis segments of rods a and b are closer than r_a + r_b + skin; aa is rod a's
-// axis (a rod that moved checks all its pairs with one axis). The contact kernel's exact
-// pre-filter first: a pair it rejects is farther apart than the full test would take.
+// axis (a rod that moved checks all its pairs with one axis). Rod a is where it is now (it
+// takes this state as its reference); rod b is at its own reference unless it also moved
+// this step: a pair left out is then apart by r_a + r_b + skin between the two references,
+// and stays apart while each rod is within skin / 2 of its own. (Rod b where it is now would
+// not do: b may have moved by up to skin / 2 from its reference before the check and by as
+// much back after it, a full skin, unseen.) The contact kernel's exact pre-filter first: a
+// pair it rejects is farther apart than the full test would take.
 bool PairSpherocylHooke::segments_near(int a, const double aa[3], int b, double skin) const
 {
-  double **x = atom->x;
   const double *radius = atom->radius, *length = avec->length;
+  const double *xa = atom->x[a];
+  const bool b_now = moved[b] != 0;
+  const double *xb = b_now ? atom->x[b] : &trim_x[3 * b];
+  const QuatAxis rb{b_now ? atom->quat[b] : &trim_q[4 * b]};
   const double ha = 0.5 * length[a], hb = 0.5 * length[b];
   const double R = radius[a] + radius[b] + skin;
-  const double dx[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
+  const double dx[3] = {xa[0] - xb[0], xa[1] - xb[1], xa[2] - xb[2]};
   double ab[3], pa[3], pb[3], dp[3];
-  if (!prefilter_passes(dx, aa, ha, ha + radius[a] + skin, atom_rod(atom, length, b), hb,
-                        hb + radius[b], R, ab))
+  if (!prefilter_passes(dx, aa, ha, ha + radius[a] + skin, rb, hb, hb + radius[b], R, ab))
     return false;
   // two spheres: the bounding spheres are the exact test
-  return (ha == 0.0 && hb == 0.0) ||
-      segment_closest_points(x[a], aa, ha, x[b], ab, hb, pa, pb, dp) < R * R;
+  return (ha == 0.0 && hb == 0.0) || segment_closest_points(xa, aa, ha, xb, ab, hb, pa, pb, dp) < R * R;
 }
 
 // pair p (row atom i, its jj-th neighbor) near or not; returns true if that changed

@@ -8,9 +8,11 @@
 #include "pair.h"
 #include "test_pair_helpers.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 using namespace SpherocylTest;
 
@@ -102,6 +104,54 @@ TEST(PairModel, TrimmedListUnderABoxThatDeforms)
   rod_gas(b, "yes", 250, 0.02, 0.2, 0.006, "600 -400 800", "3e19", deform);
   expect_same_trajectories(a, b, 250);
   EXPECT_GT(trims(b, "trim_all_pairs"), 10.0);
+}
+
+// A pair is left out of the trimmed list when a rod that moved checks it while the other rod
+// stands away from it, and that other rod then swings back by almost the whole trim margin
+// without leaving its own reference by more than half of it. Rod 1 approaches rod 2 at 1 m/s
+// (re-checking its pairs every 200 steps); rod 2 steps 1.9 mm away and, just after one of those
+// checks, 3.8 mm back (trim_skin 4 mm). Ten standing rods make the list long, so that the rods
+// that moved are re-checked one by one. The trimmed list must see the contact when the full
+// list does: identical trajectories for each start.
+TEST(PairModel, TrimmedListSeesARodThatSwingsBack)
+{
+  for (const double gap : {0.0185, 0.019, 0.0195}) {
+    auto run = [&](Lammps &l, const char *trim) {
+      std::vector<RodSpec> rods = {
+          {1, 0.01, 0.1, 2600, {-(0.01 + gap), 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 0, 0}},
+          {1, 0.01, 0.1, 2600, {0, 0, 0}, {0, 1, 0}, {0, 0, 0}, {0, 0, 0}}};
+      for (const auto &xz : std::vector<std::array<double, 2>>{{-0.04, 0.03}, {0.0, 0.03},
+                                                               {0.04, 0.03}, {-0.04, -0.03},
+                                                               {0.0, -0.03}, {0.04, -0.03},
+                                                               {-0.08, 0.06}, {0.04, 0.06},
+                                                               {-0.08, -0.06}, {0.04, -0.06}})
+        rods.push_back({1, 0.01, 0.1, 2600, {xz[0], 0, xz[1]}, {0, 1, 0}, {0, 0, 0}, {0, 0, 0}});
+      setup_rods(l, rods, std::string("spherocyl/hooke neigh_trim ") + trim + " trim_skin 0.004",
+                 {"* * kn 2e5 en 0.8"}, -0.5, 0.5);
+      // rod 2: out to +A over steps 1010-1100, back to -A over 1605-1665
+      l.cmds({"neighbor 0.02 bin", "group a id 1", "group b id 2", "fix 1 a nve/fincham",
+              "variable A equal 0.0019",
+              "variable dx equal \"v_A*((step-1010)/90)*(step>=1010)*(step<1100) + "
+              "v_A*(step>=1100)*(step<1605) + v_A*(1-2*(step-1605)/60)*(step>=1605)*(step<1665) "
+              "- v_A*(step>=1665)\"",
+              "variable vx equal \"v_A/(90*dt)*(step>=1010)*(step<1100) - "
+              "2*v_A/(60*dt)*(step>=1605)*(step<1665)\"",
+              "fix w b move variable v_dx NULL NULL v_vx NULL NULL", "timestep 1e-5",
+              "compute cc all contacts/spherocyl", "thermo_style custom step c_cc[2]",
+              "run 2500"});
+    };
+    Lammps a, b;
+    run(a, "no");
+    run(b, "yes");
+    EXPECT_EQ(a.thermo("c_cc[2]"), 1.0) << gap;    // they collided
+    const auto sa = snapshot(a), sb = snapshot(b);
+    for (const auto &[tag, s] : sa)
+      for (int k = 0; k < 3; k++) {
+        EXPECT_EQ(s.x[k], sb.at(tag).x[k]) << "gap " << gap << " rod " << tag;
+        EXPECT_EQ(s.v[k], sb.at(tag).v[k]) << "gap " << gap << " rod " << tag;
+      }
+    EXPECT_GT(trims(b, "trim_moved"), 5.0);
+  }
 }
 
 // two rods pass through one slow collision (50 steps in contact): one onset, one pair in
