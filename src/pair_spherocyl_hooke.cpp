@@ -46,8 +46,11 @@ static constexpr double PARALLEL_ANGLE_DEFAULT = 0.0;
 // than it saves at l = 0 (0.04 pairs per rod: 1.13 s against 0.92 s) and pays from xi = 2 on
 // (0.3 - 0.5 pairs: 1.34 s against 1.51 s; xi = 3, 0.9 - 1.2 pairs: 1.78 s against 2.67 s)
 static constexpr double TRIM_AUTO_PAIRS = 0.15;
-// a check of every listed pair re-references every rod; it replaces the per-rod displacement
-// check while the list holds at most this many pairs per rod (the paper's gases: up to 2.2)
+// a check of every outer pair re-references every rod; it replaces the per-rod displacement
+// check while there are at most this many outer pairs per rod (the paper's gases: up to 2.2
+// listed pairs; packing 0.1, xi = 3: 2, xi = 20: 8, where 12 instead of 4 cost 1848 against
+// 1683 instructions per rod-step: the common outer bound is loose, and a check of every
+// listed pair came often)
 static constexpr double RECHECK_ALL_PAIRS = 4.0;
 static constexpr double SQRT3 = 1.7320508075688772;
 // time step limits in shortest collision times: a warning above the first, an error above
@@ -136,8 +139,9 @@ PairSpherocylHooke::PairSpherocylHooke(LAMMPS *lmp) :
     limit_damping(0), parallel_angle(PARALLEL_ANGLE_DEFAULT), timestep_check(1), use_history(0),
     dt(0.0), stats_flag(0), stats_peratom(0), stats_now{0.0, 0.0, 0.0}, onsets_total(0.0),
     contact_count(nullptr), nmax_count(0), trim_mode(TRIM_AUTO),
-    trim_skin(-1.0), trim_s(0.0), trimmed(false), refs_common(false), trim_hmax(0.0),
-    trim_count{0.0, 0.0, 0.0}, fix_dummy(nullptr), fix_history(nullptr), avec(nullptr),
+    trim_skin(-1.0), trim_outer(-1.0), trim_s(0.0), trim_m(0.0), trimmed(false),
+    refs_common(false), images_fixed(false), trim_hmax(0.0), trim_count{0.0, 0.0, 0.0, 0.0}, fix_dummy(nullptr),
+    fix_history(nullptr), avec(nullptr),
     neighprev(0)
 {
   single_enable = 1;
@@ -291,18 +295,21 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
 /* ----------------------------------------------------------------------
    the trimmed list. With long rods the neighbor list (cut at the largest rod extents) holds
    many pairs whose segments are far apart: at packing 0.1 about 3 pairs per rod at xi = 3,
-   111 at xi = 20. The trimmed list keeps those closer than r_i + r_j + trim_skin. Each rod
-   has a reference position and orientation; while every rod stays within trim_skin / 2 of
-   its reference (centre plus rotated ends: segment_displacement_bound), a pair left out
-   cannot touch: it was farther than r_i + r_j + trim_skin when it was last checked, and each
-   rod has moved less than trim_skin / 2 since its own reference, which is not older. So only
-   the pairs of rods that moved farther are checked again, and those rods get a new
-   reference. The neighbor list's rebuild checks all pairs and gives all rods one reference;
-   while they share it, one bound of all displacements (max_abs_diff) replaces the per-rod
-   check, and a short list (RECHECK_ALL_PAIRS) checks all pairs again when that bound reaches
-   trim_skin / 2, so that they share the next one too. Checked on each proc for its own
-   pairs, owned and ghost rods. Forces are those of the full list bit for bit: the pairs left
-   out are apart, the pairs kept keep their order.
+   111 at xi = 20. The trimmed list keeps the near pairs, closer than r_i + r_j + s
+   (trim_s). Each rod has a near reference (position and orientation); while every rod stays
+   within s / 2 of its own (centre plus rotated ends: segment_displacement_bound), a pair
+   left out cannot touch: it was farther than r_i + r_j + s between the two rods' references
+   when last checked (pair_level). The rods that moved farther check their pairs again and
+   take a new reference. They check their outer pairs only, those closer than r_i + r_j + m
+   (trim_m > s) at the outer references, which all rods take at a check of every listed pair:
+   a rod takes a near reference only while it is within (m - s) / 2 of its outer one, so it
+   stays within m / 2 of it, and a pair outside stays apart. A rod beyond that makes all
+   listed pairs be checked again. The neighbor list's rebuild checks all pairs and gives all
+   rods one reference; while they share a near one, one bound of all displacements
+   (common_bound) replaces the per-rod check, and a short outer list (RECHECK_ALL_PAIRS)
+   checks all its pairs again when that bound reaches s / 2, so that they share the next one
+   too. Checked on each proc for its own pairs, owned and ghost rods. Forces are those of the
+   full list bit for bit: the pairs left out are apart, the pairs kept keep their order.
 ------------------------------------------------------------------------- */
 
 template <class Fn> void PairSpherocylHooke::for_each_pair(Fn fn)
@@ -335,6 +342,15 @@ double PairSpherocylHooke::trim_margin() const
   return MIN(neighbor->skin, 0.5 * rmin);
 }
 
+// the outer margin: trim_outer, or by default twice the neighbor skin (a rod's outer
+// budget (m - s) / 2 then outlasts the neighbor list for the centre's motion: the outer pairs
+// are made again mostly with the list), and at least 2 s
+double PairSpherocylHooke::trim_outer_margin(double s) const
+{
+  if (trim_outer >= 0.0) return MAX(trim_outer, s);
+  return MAX(2.0 * neighbor->skin, 2.0 * s);
+}
+
 // true if the trimmed list must be made again, in full (a new neighbor list) or for the
 // rods that left their reference (marked in moved)
 bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
@@ -356,26 +372,79 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
   if (nall == 0) return false;
   const double half = 0.5 * trim_s;
   if (refs_common) {
-    // one bound for every rod since the common reference: a point of a segment has moved by
-    // at most sqrt(3) max|dx_k| + 2 h_max sin(theta/2), and sin(theta/2) =
-    // sqrt(1 - (q.q0)^2) <= |q - q0| <= 2 max|dq_k| (unit quaternions)
-    // on one proc every ghost is a periodic image of an owned rod: while the box is the
-    // reference's, the owned rods bound it too, up to the rounding of the image shift
-    const bool owned_only = comm->nprocs == 1 && same_box(trim_box);
-    const int n = owned_only ? atom->nlocal : nall;
-    const double slack = owned_only ? image_rounding() : 0.0;
-    const double bx = max_abs_diff(atom->x[0], trim_x.data(), 3 * n);
-    const double bq = max_abs_diff(atom->quat[0], trim_q.data(), 4 * n);
-    if (SQRT3 * bx + 4.0 * trim_hmax * bq <= half - slack) return false;
-    if (pair_start[list->inum] <= RECHECK_ALL_PAIRS * list->inum) {
-      trim(TRIM_ALL_PAIRS);
+    if (common_bound(trim_x, trim_q, trim_box) <= half) return false;
+    // few outer pairs: check them all while no rod can have left its outer reference
+    const int nouter = static_cast<int>(outer_pair.size()) / 2;
+    if (nouter <= RECHECK_ALL_PAIRS * list->inum) {
+      const bool inside = common_bound(outer_x, outer_q, outer_box) <= 0.5 * (trim_m - trim_s);
+      trim(inside ? TRIM_OUTER_PAIRS : TRIM_ALL_PAIRS);
       return true;
     }
   }
-  const bool any = mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(),
-                              avec->length, moved.data(), nall, half);
+  // on one proc, while the box is the neighbor list's, each ghost moves with its owned rod:
+  // the owned rods are checked (with the image shift's rounding), the ghosts follow them
+  const int nlocal = atom->nlocal;
+  if (images_fixed && !same_box(image_box)) images_fixed = false;
+  bool any;
+  if (images_fixed) {
+    any = mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
+                     moved.data(), nlocal, half - image_rounding());
+    if (any)
+      for (int g = nlocal; g < nall; g++) moved[g] = moved[image_of[g - nlocal]];
+  } else {
+    any = mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
+                     moved.data(), nall, half);
+  }
   if (any) trim(TRIM_MOVED);
   return any;
+}
+
+// on one proc every ghost is a periodic image of an owned rod: which one (from the tags)
+void PairSpherocylHooke::find_images()
+{
+  images_fixed = comm->nprocs == 1;
+  if (!images_fixed) return;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const tagint *tag = atom->tag;
+  tagint tmax = 0;
+  for (int i = 0; i < nlocal; i++) tmax = MAX(tmax, tag[i]);
+  std::vector<int> owned(tmax + 1, -1);
+  for (int i = 0; i < nlocal; i++) owned[tag[i]] = i;
+  image_of.resize(nall - nlocal);
+  for (int g = nlocal; g < nall; g++) {
+    const int o = tag[g] <= tmax ? owned[tag[g]] : -1;
+    if (o < 0) {
+      images_fixed = false;    // not an image of an owned rod (cannot be on one proc)
+      return;
+    }
+    image_of[g - nlocal] = o;
+  }
+  box_of(image_box);
+}
+
+// a bound of how far any point of any rod's axis segment has moved since references taken at
+// one step (x0, q0; the box then): a point has moved by at most sqrt(3) max|dx_k| +
+// 2 h_max sin(theta/2), and sin(theta/2) = sqrt(1 - (q.q0)^2) <= |q - q0| <= 2 max|dq_k|
+// (unit quaternions). On one proc every ghost is a periodic image of an owned rod: while the
+// box is the reference's, the owned rods bound it too, up to the rounding of the image shift
+// (returned as an addition to the bound).
+double PairSpherocylHooke::common_bound(const std::vector<double> &x0,
+                                        const std::vector<double> &q0,
+                                        const std::array<double, 9> &box) const
+{
+  const bool owned_only = comm->nprocs == 1 && same_box(box);
+  const int n = owned_only ? atom->nlocal : atom->nlocal + atom->nghost;
+  const double slack = owned_only ? image_rounding() : 0.0;
+  const double bx = max_abs_diff(atom->x[0], x0.data(), 3 * n);
+  const double bq = max_abs_diff(atom->quat[0], q0.data(), 4 * n);
+  return SQRT3 * bx + 4.0 * trim_hmax * bq + slack;
+}
+
+// whether rod a has left its outer reference by more than (trim_m - trim_s) / 2
+bool PairSpherocylHooke::outer_left(int a) const
+{
+  return segment_displacement_bound(atom->x[a], &outer_x[3 * a], atom->quat[a], &outer_q[4 * a],
+                                    0.5 * avec->length[a]) > 0.5 * (trim_m - trim_s);
 }
 
 // the box bounds and tilts
@@ -402,15 +471,17 @@ double PairSpherocylHooke::image_rounding() const
   return 8.0 * std::numeric_limits<double>::epsilon() * 2.0 * big;
 }
 
-// whether the axis segments of rods a and b are closer than r_a + r_b + skin; aa is rod a's
-// axis (a rod that moved checks all its pairs with one axis). Rod a is where it is now (it
-// takes this state as its reference); rod b is at its own reference unless it also moved
-// this step: a pair left out is then apart by r_a + r_b + skin between the two references,
-// and stays apart while each rod is within skin / 2 of its own. (Rod b where it is now would
-// not do: b may have moved by up to skin / 2 from its reference before the check and by as
-// much back after it, a full skin, unseen.) The contact kernel's exact pre-filter first: a
-// pair it rejects is farther apart than the full test would take.
-bool PairSpherocylHooke::segments_near(int a, const double aa[3], int b, double skin) const
+// how close the axis segments of rods a and b are, as the trimmed list sees them: 2 closer
+// than r_a + r_b + trim_s (near), 1 closer than r_a + r_b + trim_m (outer), 0 farther. aa is
+// rod a's axis (a rod that moved checks all its pairs with one axis). Rod a is where it is
+// now (it takes this state as its reference); rod b is at its own near reference unless it
+// also moved this step: a pair left out is then farther than r_a + r_b + trim_s between the
+// two references, and stays apart while each rod is within trim_s / 2 of its own. (Rod b
+// where it is now would not do: b may have moved by up to trim_s / 2 from its reference
+// before the check and by as much back after it, a full trim_s, unseen.) The contact
+// kernel's exact pre-filter first: a pair it rejects is farther apart than the full test
+// would take.
+int PairSpherocylHooke::pair_level(int a, const double aa[3], int b) const
 {
   const double *radius = atom->radius, *length = avec->length;
   const double *xa = atom->x[a];
@@ -418,13 +489,35 @@ bool PairSpherocylHooke::segments_near(int a, const double aa[3], int b, double 
   const double *xb = b_now ? atom->x[b] : &trim_x[3 * b];
   const QuatAxis rb{b_now ? atom->quat[b] : &trim_q[4 * b]};
   const double ha = 0.5 * length[a], hb = 0.5 * length[b];
-  const double R = radius[a] + radius[b] + skin;
+  const double Rs = radius[a] + radius[b] + trim_s, Rm = radius[a] + radius[b] + trim_m;
   const double dx[3] = {xa[0] - xb[0], xa[1] - xb[1], xa[2] - xb[2]};
   double ab[3], pa[3], pb[3], dp[3];
-  if (!prefilter_passes(dx, aa, ha, ha + radius[a] + skin, rb, hb, hb + radius[b], R, ab))
+  if (!prefilter_passes(dx, aa, ha, ha + radius[a] + trim_m, rb, hb, hb + radius[b], Rm, ab))
+    return 0;
+  const double d2 = (ha == 0.0 && hb == 0.0)
+      ? dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]
+      : segment_closest_points(xa, aa, ha, xb, ab, hb, pa, pb, dp);
+  return d2 < Rs * Rs ? 2 : (d2 < Rm * Rm ? 1 : 0);
+}
+
+// whether rods a and b are near (pair_level 2), for an outer pair: the pre-filter at the
+// near margin
+bool PairSpherocylHooke::segments_near(int a, const double aa[3], int b) const
+{
+  const double *radius = atom->radius, *length = avec->length;
+  const double *xa = atom->x[a];
+  const bool b_now = moved[b] != 0;
+  const double *xb = b_now ? atom->x[b] : &trim_x[3 * b];
+  const QuatAxis rb{b_now ? atom->quat[b] : &trim_q[4 * b]};
+  const double ha = 0.5 * length[a], hb = 0.5 * length[b];
+  const double R = radius[a] + radius[b] + trim_s;
+  const double dx[3] = {xa[0] - xb[0], xa[1] - xb[1], xa[2] - xb[2]};
+  double ab[3], pa[3], pb[3], dp[3];
+  if (!prefilter_passes(dx, aa, ha, ha + radius[a] + trim_s, rb, hb, hb + radius[b], R, ab))
     return false;
   // two spheres: the bounding spheres are the exact test
-  return (ha == 0.0 && hb == 0.0) || segment_closest_points(xa, aa, ha, xb, ab, hb, pa, pb, dp) < R * R;
+  return (ha == 0.0 && hb == 0.0) ||
+      segment_closest_points(xa, aa, ha, xb, ab, hb, pa, pb, dp) < R * R;
 }
 
 // pair p (row atom i, its jj-th neighbor) near or not; returns true if that changed
@@ -441,15 +534,23 @@ bool PairSpherocylHooke::set_near(int p, int i, bool is_near)
   return true;
 }
 
-// all pairs of row ii (ai: the axis of its rod) checked again; returns true if one changed
-bool PairSpherocylHooke::check_row(int ii, const double ai[3], double skin)
+// the pairs of row ii checked again (ai: the axis of its rod): its outer pairs for the near
+// level, or all of them for both levels; returns true if a near pair changed
+bool PairSpherocylHooke::check_row(int ii, const double ai[3], bool outer_only)
 {
   const int i = list->ilist[ii];
   const int *jlist = list->firstneigh[i];
   bool changed = false;
-  for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
-    changed = set_near(p, i, segments_near(i, ai, jlist[p - pair_start[ii]] & NEIGHMASK, skin)) ||
-        changed;
+  for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++) {
+    const int j = jlist[p - pair_start[ii]] & NEIGHMASK;
+    if (outer_only) {
+      if (outer[p]) changed = set_near(p, i, segments_near(i, ai, j)) || changed;
+    } else {
+      const int level = pair_level(i, ai, j);
+      outer[p] = level > 0 ? 1 : 0;
+      changed = set_near(p, i, level == 2) || changed;
+    }
+  }
   return changed;
 }
 
@@ -475,78 +576,102 @@ void PairSpherocylHooke::collect_row(int ii)
   near_count[ii] = c - pair_start[ii];
 }
 
-// a new neighbor list (index every pair, check all), all pairs again, or the pairs of the
-// rods that moved (and collect again only the rows where a pair changed)
+// each rod's outer pairs, as i or as j (with the other rod), from the outer flags
+void PairSpherocylHooke::index_outer_pairs()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  int **firstneigh = list->firstneigh;
+  outer_start.assign(nall + 1, 0);
+  for (int ii = 0; ii < inum; ii++)
+    for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
+      if (outer[p]) {
+        outer_start[ilist[ii] + 1]++;
+        outer_start[(firstneigh[ilist[ii]][p - pair_start[ii]] & NEIGHMASK) + 1]++;
+      }
+  for (int a = 0; a < nall; a++) outer_start[a + 1] += outer_start[a];
+  outer_pair.resize(outer_start[nall]);
+  outer_other.resize(outer_start[nall]);
+  std::vector<int> fill(outer_start.begin(), outer_start.end() - 1);
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
+      if (outer[p]) {
+        const int j = firstneigh[i][p - pair_start[ii]] & NEIGHMASK;
+        outer_pair[fill[i]] = p;
+        outer_other[fill[i]++] = j;
+        outer_pair[fill[j]] = p;
+        outer_other[fill[j]++] = i;
+      }
+  }
+}
+
+// a new neighbor list (index every pair), every listed pair again (both levels, new outer
+// references), every outer pair again, or the outer pairs of the rods that moved (and
+// collect again only the rows where a near pair changed)
 void PairSpherocylHooke::trim(TrimScope scope)
 {
-  if (scope == TRIM_NEW_LIST) trim_s = trim_margin();
-  const double skin = trim_s;
   double **x = atom->x, **quat = atom->quat;
   const int nall = atom->nlocal + atom->nghost;
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
 
   if (scope == TRIM_NEW_LIST) {
+    trim_s = trim_margin();
+    trim_m = trim_outer_margin(trim_s);
     trim_x.resize(3 * nall);
     trim_q.resize(4 * nall);
-    moved.assign(nall, 1);
-    row_of.assign(nall, -1);
     pair_start.assign(inum + 1, 0);
-    for (int ii = 0; ii < inum; ii++) {
-      pair_start[ii + 1] = pair_start[ii] + numneigh[ilist[ii]];
-      row_of[ilist[ii]] = ii;
-    }
+    for (int ii = 0; ii < inum; ii++) pair_start[ii + 1] = pair_start[ii] + numneigh[ilist[ii]];
     const int npairs = pair_start[inum];
     keep.assign(npairs, 0);
+    outer.assign(npairs, 0);
     near.resize(npairs);
     near_count.assign(inum, 0);
     row_dirty.assign(inum, 0);
     pair_ii.resize(npairs);
-    rev_start.assign(nall + 1, 0);
     for (int ii = 0; ii < inum; ii++)
-      for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++) {
-        pair_ii[p] = ii;
-        rev_start[(firstneigh[ilist[ii]][p - pair_start[ii]] & NEIGHMASK) + 1]++;
-      }
-    for (int a = 0; a < nall; a++) rev_start[a + 1] += rev_start[a];
-    rev_pairs.resize(npairs);
-    rev_i.resize(npairs);
-    std::vector<int> fill(rev_start.begin(), rev_start.end() - 1);
-    for (int p = 0; p < npairs; p++) {
-      const int ii = pair_ii[p];
-      const int k = fill[firstneigh[ilist[ii]][p - pair_start[ii]] & NEIGHMASK]++;
-      rev_pairs[k] = p;
-      rev_i[k] = ilist[ii];
-    }
-    for (int ii = 0; ii < inum; ii++) {
-      check_row(ii, axis_of(ilist[ii]).data(), skin);
-      collect_row(ii);
-    }
+      for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++) pair_ii[p] = ii;
     trim_hmax = 0.0;
     for (int a = 0; a < nall; a++) trim_hmax = MAX(trim_hmax, 0.5 * avec->length[a]);
-  } else if (scope == TRIM_ALL_PAIRS) {
+    find_images();
+  }
+  if (scope == TRIM_MOVED) {
+    // a rod that left its outer reference: the outer pairs are made again
+    for (int a = 0; a < nall; a++)
+      if (moved[a] && outer_left(a)) {
+        scope = TRIM_ALL_PAIRS;
+        break;
+      }
+  }
+
+  if (scope != TRIM_MOVED) {
     moved.assign(nall, 1);
+    const bool outer_only = scope == TRIM_OUTER_PAIRS;
     for (int ii = 0; ii < inum; ii++)
-      if (check_row(ii, axis_of(ilist[ii]).data(), skin)) collect_row(ii);
+      if (check_row(ii, axis_of(ilist[ii]).data(), outer_only) || scope == TRIM_NEW_LIST)
+        collect_row(ii);
+    if (!outer_only) {
+      index_outer_pairs();
+      outer_x.assign(x[0], x[0] + 3 * nall);
+      outer_q.assign(quat[0], quat[0] + 4 * nall);
+      box_of(outer_box);
+    }
   } else {
     dirty_rows.clear();
-    auto mark = [&](int ii) {
-      if (!row_dirty[ii]) {
-        row_dirty[ii] = 1;
-        dirty_rows.push_back(ii);
-      }
-    };
-    // each moved rod checks its pairs with its own axis; the row (a = i) in list order, then
-    // the pairs where it is j, whose i comes with the pair (no walk through the list)
+    // each moved rod checks its outer pairs with its own axis (the pairs come with the
+    // other rod: no walk through the list)
     for (int a = 0; a < nall; a++) {
       if (!moved[a]) continue;
       const auto aa = axis_of(a);
-      if (row_of[a] >= 0 && check_row(row_of[a], aa.data(), skin)) mark(row_of[a]);
-      for (int k = rev_start[a]; k < rev_start[a + 1]; k++) {
-        const int p = rev_pairs[k];
-        if (set_near(p, rev_i[k], segments_near(a, aa.data(), rev_i[k], skin)))
-          mark(pair_ii[p]);
+      for (int e = outer_start[a]; e < outer_start[a + 1]; e++) {
+        const int p = outer_pair[e], ii = pair_ii[p];
+        if (set_near(p, ilist[ii], segments_near(a, aa.data(), outer_other[e])) &&
+            !row_dirty[ii]) {
+          row_dirty[ii] = 1;
+          dirty_rows.push_back(ii);
+        }
       }
     }
     for (const int ii : dirty_rows) {
@@ -574,6 +699,7 @@ void *PairSpherocylHooke::extract(const char *str, int &dim)
   if (strcmp(str, "trim_new_list") == 0) return &trim_count[TRIM_NEW_LIST];
   if (strcmp(str, "trim_all_pairs") == 0) return &trim_count[TRIM_ALL_PAIRS];
   if (strcmp(str, "trim_moved") == 0) return &trim_count[TRIM_MOVED];
+  if (strcmp(str, "trim_outer_pairs") == 0) return &trim_count[TRIM_OUTER_PAIRS];
   return nullptr;
 }
 
@@ -651,6 +777,12 @@ void PairSpherocylHooke::settings(int narg, char **arg)
       trim_skin = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(trim_skin >= 0.0))
         error->all(FLERR, "Pair_style spherocyl/hooke trim_skin {} must be >= 0", trim_skin);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "trim_outer") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style spherocyl/hooke trim_outer", error);
+      trim_outer = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(trim_outer >= 0.0))
+        error->all(FLERR, "Pair_style spherocyl/hooke trim_outer {} must be >= 0", trim_outer);
       iarg += 2;
     } else if (strcmp(arg[iarg], "timestep_check") == 0) {
       if (iarg + 2 > narg)
@@ -1073,10 +1205,11 @@ double PairSpherocylHooke::memory_usage()
   auto bytes = [](const auto &vec) {
     return (double) vec.capacity() * sizeof(typename std::decay_t<decltype(vec)>::value_type);
   };
-  // the trimmed list: per pair keep, near, pair_ii, rev_pairs, rev_i; per rod the rest
+  // the trimmed list: per pair keep, outer, near, pair_ii; per outer pair two entries; per
+  // rod the rest
   const double trimmed_list = bytes(pair_start) + bytes(near_count) + bytes(near) +
-      bytes(row_dirty) + bytes(dirty_rows) + bytes(keep) + bytes(pair_ii) + bytes(row_of) +
-      bytes(rev_start) + bytes(rev_pairs) + bytes(rev_i) + bytes(moved) + bytes(trim_x) +
-      bytes(trim_q);
+      bytes(row_dirty) + bytes(dirty_rows) + bytes(keep) + bytes(outer) + bytes(pair_ii) +
+      bytes(outer_start) + bytes(outer_pair) + bytes(outer_other) + bytes(moved) +
+      bytes(trim_x) + bytes(trim_q) + bytes(outer_x) + bytes(outer_q) + bytes(image_of);
   return Pair::memory_usage() + (double) nmax_count * sizeof(double) + trimmed_list;
 }

@@ -78,13 +78,17 @@ class PairSpherocylHooke : public Pair {
   double *contact_count;                      // per atom, owned and ghost
   int nmax_count;
 
-  // the trimmed list (CPU): the pairs of the neighbor list whose axis segments were closer
-  // than r_i + r_j + trim_skin when it was made, rebuilt with the neighbor list and when a
-  // rod may have moved (centre and rotated ends) by more than trim_skin / 2 since
+  // the trimmed list (CPU), on two levels: the near pairs (axis segments closer than
+  // r_i + r_j + trim_s at the rods' near references), the only ones the force loop computes,
+  // are re-checked when a rod leaves its near reference by trim_s / 2; they are found among
+  // the outer pairs (closer than r_i + r_j + trim_m at the outer references, taken by a check
+  // of every listed pair), which are made again when a rod leaves its outer reference by
+  // (trim_m - trim_s) / 2
   enum { TRIM_NO = 0, TRIM_YES = 1, TRIM_AUTO = 2 };
   int trim_mode;
   double trim_skin;        // < 0: the default margin (trim_margin)
-  double trim_s;           // the margin of the trimmed list now
+  double trim_outer;       // < 0: the default outer margin (trim_outer_margin)
+  double trim_s, trim_m;   // the near and outer margins now
   bool trimmed;            // this step loops over the trimmed list
   std::vector<int> pair_start;             // per ilist index: first entry in keep, near
   std::vector<int> near_count;             // per ilist index: its near pairs, near[...]
@@ -96,16 +100,21 @@ class PairSpherocylHooke : public Pair {
   std::vector<char> row_dirty;             // per ilist index: a pair changed this step
   std::vector<int> dirty_rows;
   std::vector<char> keep;                  // per pair of the neighbor list: near or not
+  std::vector<char> outer;                 // per pair of the neighbor list: outer or not
   std::vector<int> pair_ii;                // per pair: its ilist index
-  std::vector<int> row_of;                 // per rod: its ilist index (-1: ghost)
-  std::vector<int> rev_start, rev_pairs;   // per rod: the pairs where it is j
-  std::vector<int> rev_i;                  // per entry of rev_pairs: the pair's i
+  std::vector<int> outer_start;            // per rod: its outer pairs, from outer_start[a] on
+  std::vector<int> outer_pair, outer_other;    // per entry: the pair and the other rod
   std::vector<char> moved;                 // per owned and ghost rod: beyond its reference
-  std::vector<double> trim_x, trim_q;      // each rod's reference position and quaternion
+  std::vector<double> trim_x, trim_q;      // each rod's near reference position and quaternion
+  std::vector<double> outer_x, outer_q;    // the outer references (common to all rods)
   std::array<double, 9> trim_box{};        // the box when the rods took a common reference
-  bool refs_common;        // every rod's reference is from the same step (a full check)
+  std::array<double, 9> outer_box{};       // the box of the outer references
+  bool refs_common;        // every rod's near reference is from the same step
+  bool images_fixed;       // one proc, the box of the list: each ghost moves with its rod
+  std::vector<int> image_of;               // per ghost: the owned rod it is an image of
+  std::array<double, 9> image_box{};       // the box when image_of was found
   double trim_hmax;        // largest half length, owned and ghost rods
-  double trim_count[3];    // trims made, per TrimScope (extract: trim_new_list, ...)
+  double trim_count[4];    // trims made, per TrimScope (extract: trim_new_list, ...)
 
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
@@ -114,17 +123,24 @@ class PairSpherocylHooke : public Pair {
 
   void allocate();
   bool trim_needed(bool list_rebuilt);
-  enum TrimScope { TRIM_NEW_LIST, TRIM_ALL_PAIRS, TRIM_MOVED };
+  enum TrimScope { TRIM_NEW_LIST, TRIM_ALL_PAIRS, TRIM_MOVED, TRIM_OUTER_PAIRS };
   void trim(TrimScope scope);
-  bool segments_near(int a, const double aa[3], int b, double skin) const;
+  int pair_level(int a, const double aa[3], int b) const;
+  bool segments_near(int a, const double aa[3], int b) const;
+  double common_bound(const std::vector<double> &x0, const std::vector<double> &q0,
+                      const std::array<double, 9> &box) const;
+  bool outer_left(int a) const;
+  void index_outer_pairs();
+  void find_images();
   void box_of(std::array<double, 9> &b) const;
   bool same_box(const std::array<double, 9> &b) const;
   double image_rounding() const;
   bool set_near(int p, int i, bool is_near);
-  bool check_row(int ii, const double ai[3], double skin);
+  bool check_row(int ii, const double ai[3], bool outer_only);
   std::array<double, 3> axis_of(int a) const;
   void collect_row(int ii);
   double trim_margin() const;
+  double trim_outer_margin(double s) const;
   template <class Fn> void for_each_pair(Fn fn);
   bool friction_anywhere() const;
   bool history_needed() const;

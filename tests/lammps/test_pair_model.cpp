@@ -18,10 +18,10 @@ using namespace SpherocylTest;
 
 namespace {
 
-// A gas of n rods (diameter 0.01) with friction in a periodic cube of edge L. Dense long rods
-// (xi = 10) list many pairs per rod, and the trimmed list re-checks the rods that moved;
-// dilute short rods (xi = 3) list a few, and it re-checks every pair when the common bound
-// of all displacements reaches half the skin.
+// A gas of n rods (diameter 0.01) with friction in a periodic cube of edge L. With few outer
+// pairs per rod (the default outer margin), the trimmed list re-checks them all when the
+// common bound of all displacements reaches half the near margin; with many (a wide outer
+// margin, dense long rods), it re-checks the rods that moved.
 void rod_gas(Lammps &l, const std::string &trim, int n, double length, double L,
              double skin = 0.01, const std::string &omega = "30 -20 40",
              const std::string &temp = "3e21", const std::string &extra = "")
@@ -72,13 +72,32 @@ void expect_same_trajectories(Lammps &a, Lammps &b, size_t n)
 
 TEST(PairModel, TrimmedListGivesTheFullListTrajectories)
 {
-  Lammps a, b;
+  Lammps a, b, c;
   rod_gas(a, "no", 300, 0.09, 0.5);
+  // few outer pairs per rod: all of them are checked again when the common bound reaches
+  // half the near margin
   rod_gas(b, "yes", 300, 0.09, 0.5);
+  // every listed pair an outer pair: the rods that moved are checked one by one
+  rod_gas(c, "yes trim_outer 1", 300, 0.09, 0.5);
   expect_same_trajectories(a, b, 300);
+  expect_same_trajectories(a, c, 300);
   EXPECT_EQ(trims(a, "trim_new_list"), 0.0);
+  EXPECT_GT(trims(b, "trim_outer_pairs"), 10.0);
+  EXPECT_GT(trims(c, "trim_moved"), 10.0);
+  EXPECT_EQ(trims(c, "trim_all_pairs"), 0.0);
+}
+
+// dense tumbling long rods (ends at 20 m/s) and a narrow outer margin: the rods that moved
+// are checked one by one, and some leave their outer reference before the neighbor list is
+// made again, so that all listed pairs are checked again
+TEST(PairModel, TrimmedListRemadeWhenARodLeavesItsOuterReference)
+{
+  Lammps a, b;
+  rod_gas(a, "no", 300, 0.09, 0.33, 0.01, "300 -200 400");
+  rod_gas(b, "yes trim_outer 0.03", 300, 0.09, 0.33, 0.01, "300 -200 400");
+  expect_same_trajectories(a, b, 300);
   EXPECT_GT(trims(b, "trim_moved"), 10.0);
-  EXPECT_EQ(trims(b, "trim_all_pairs"), 0.0);
+  EXPECT_GT(trims(b, "trim_all_pairs"), 10.0);
 }
 
 TEST(PairModel, TrimmedListOfFewPairsRechecksThemAll)
@@ -93,25 +112,32 @@ TEST(PairModel, TrimmedListOfFewPairsRechecksThemAll)
   EXPECT_GT(trims(b, "trim_new_list"), 0.0);
 }
 
-// the same while the box shrinks: on one proc the common bound comes from the owned rods
-// alone only while the box is the reference's (its ghosts are then fixed images of them)
+// the same while the box shrinks: on one proc the common bound, and the marks of the rods
+// that moved, come from the owned rods alone only while the box is the reference's (its
+// ghosts are then fixed images of them)
 TEST(PairModel, TrimmedListUnderABoxThatDeforms)
 {
   Lammps a, b;
   const std::string deform = "fix d all deform 1 x final 0 0.17 y final 0 0.17 z final 0 0.17 "
                              "remap x";
+  Lammps c;
   rod_gas(a, "no", 250, 0.02, 0.2, 0.006, "600 -400 800", "3e19", deform);
   rod_gas(b, "yes", 250, 0.02, 0.2, 0.006, "600 -400 800", "3e19", deform);
+  // the rods that moved one by one: the ghosts are checked with their own displacements
+  rod_gas(c, "yes trim_outer 1", 250, 0.02, 0.2, 0.006, "600 -400 800", "3e19", deform);
   expect_same_trajectories(a, b, 250);
-  EXPECT_GT(trims(b, "trim_all_pairs"), 10.0);
+  expect_same_trajectories(a, c, 250);
+  EXPECT_GT(trims(b, "trim_all_pairs") + trims(b, "trim_outer_pairs"), 10.0);
+  EXPECT_GT(trims(c, "trim_moved"), 10.0);
 }
 
 // A pair is left out of the trimmed list when a rod that moved checks it while the other rod
 // stands away from it, and that other rod then swings back by almost the whole trim margin
 // without leaving its own reference by more than half of it. Rod 1 approaches rod 2 at 1 m/s
 // (re-checking its pairs every 200 steps); rod 2 steps 1.9 mm away and, just after one of those
-// checks, 3.8 mm back (trim_skin 4 mm). Ten standing rods make the list long, so that the rods
-// that moved are re-checked one by one. The trimmed list must see the contact when the full
+// checks, 3.8 mm back (trim_skin 4 mm). Ten standing rods and an outer margin that takes in
+// every listed pair make the outer list long, so that the rods that moved are re-checked one
+// by one. The trimmed list must see the contact when the full
 // list does: identical trajectories for each start.
 TEST(PairModel, TrimmedListSeesARodThatSwingsBack)
 {
@@ -126,7 +152,8 @@ TEST(PairModel, TrimmedListSeesARodThatSwingsBack)
                                                                {-0.08, 0.06}, {0.04, 0.06},
                                                                {-0.08, -0.06}, {0.04, -0.06}})
         rods.push_back({1, 0.01, 0.1, 2600, {xz[0], 0, xz[1]}, {0, 1, 0}, {0, 0, 0}, {0, 0, 0}});
-      setup_rods(l, rods, std::string("spherocyl/hooke neigh_trim ") + trim + " trim_skin 0.004",
+      setup_rods(l, rods,
+                 std::string("spherocyl/hooke neigh_trim ") + trim + " trim_skin 0.004 trim_outer 1",
                  {"* * kn 2e5 en 0.8"}, -0.5, 0.5);
       // rod 2: out to +A over steps 1010-1100, back to -A over 1605-1665
       l.cmds({"neighbor 0.02 bin", "group a id 1", "group b id 2", "fix 1 a nve/fincham",
@@ -209,6 +236,8 @@ TEST(PairModel, BadKeywords)
   EXPECT_NE(l.error_of("pair_style spherocyl/hooke parallel 95").find("must be in [0, 90)"),
             std::string::npos);
   EXPECT_NE(l.error_of("pair_style spherocyl/hooke trim_skin -1").find("must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(l.error_of("pair_style spherocyl/hooke trim_outer -0.1").find("trim_outer -0.1 must be"),
             std::string::npos);
   EXPECT_NE(l.error_of("pair_style spherocyl/hooke neigh_trim maybe").find("maybe"),
             std::string::npos);
