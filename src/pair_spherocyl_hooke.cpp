@@ -342,13 +342,13 @@ double PairSpherocylHooke::trim_margin() const
   return MIN(neighbor->skin, 0.5 * rmin);
 }
 
-// the outer margin: trim_outer, or by default twice the neighbor skin (a rod's outer
-// budget (m - s) / 2 then outlasts the neighbor list for the centre's motion: the outer pairs
-// are made again mostly with the list), and at least 2 s
+// the outer margin: trim_outer, or by default twice the neighbor skin plus s: a rod's outer
+// budget (m - s) / 2 is then the skin, twice what the neighbor list allows a centre, so that
+// the outer pairs are made again mostly with the neighbor list
 double PairSpherocylHooke::trim_outer_margin(double s) const
 {
   if (trim_outer >= 0.0) return MAX(trim_outer, s);
-  return MAX(2.0 * neighbor->skin, 2.0 * s);
+  return 2.0 * neighbor->skin + s;
 }
 
 // true if the trimmed list must be made again, in full (a new neighbor list) or for the
@@ -375,9 +375,11 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
     if (common_bound(trim_x, trim_q, trim_box) <= half) return false;
     // few outer pairs: check them all while no rod can have left its outer reference
     const int nouter = static_cast<int>(outer_pair.size()) / 2;
-    if (nouter <= RECHECK_ALL_PAIRS * list->inum) {
-      const bool inside = common_bound(outer_x, outer_q, outer_box) <= 0.5 * (trim_m - trim_s);
-      trim(inside ? TRIM_OUTER_PAIRS : TRIM_ALL_PAIRS);
+    // (else the rods' own bounds: the common one is loose, and a rod that did leave its
+    // outer reference makes every listed pair be checked again)
+    if (nouter <= RECHECK_ALL_PAIRS * list->inum &&
+        common_bound(outer_x, outer_q, outer_box) <= 0.5 * (trim_m - trim_s)) {
+      trim(TRIM_OUTER_PAIRS);
       return true;
     }
   }
@@ -534,22 +536,33 @@ bool PairSpherocylHooke::set_near(int p, int i, bool is_near)
   return true;
 }
 
-// the pairs of row ii checked again (ai: the axis of its rod): its outer pairs for the near
-// level, or all of them for both levels; returns true if a near pair changed
-bool PairSpherocylHooke::check_row(int ii, const double ai[3], bool outer_only)
+// all pairs of row ii checked again for both levels (ai: the axis of its rod); returns true
+// if a near pair changed
+bool PairSpherocylHooke::check_row(int ii, const double ai[3])
 {
   const int i = list->ilist[ii];
   const int *jlist = list->firstneigh[i];
   bool changed = false;
   for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++) {
-    const int j = jlist[p - pair_start[ii]] & NEIGHMASK;
-    if (outer_only) {
-      if (outer[p]) changed = set_near(p, i, segments_near(i, ai, j)) || changed;
-    } else {
-      const int level = pair_level(i, ai, j);
-      outer[p] = level > 0 ? 1 : 0;
-      changed = set_near(p, i, level == 2) || changed;
-    }
+    const int level = pair_level(i, ai, jlist[p - pair_start[ii]] & NEIGHMASK);
+    outer[p] = level > 0 ? 1 : 0;
+    changed = set_near(p, i, level == 2) || changed;
+  }
+  return changed;
+}
+
+// the outer pairs of row ii checked again for the near level; returns true if one changed
+bool PairSpherocylHooke::check_row_outer(int ii)
+{
+  if (outer_row_start[ii] == outer_row_start[ii + 1]) return false;
+  const int i = list->ilist[ii];
+  const int *jlist = list->firstneigh[i];
+  const auto ai = axis_of(i);
+  bool changed = false;
+  for (int k = outer_row_start[ii]; k < outer_row_start[ii + 1]; k++) {
+    const int p = outer_row_pair[k];
+    changed = set_near(p, i, segments_near(i, ai.data(), jlist[p - pair_start[ii]] & NEIGHMASK)) ||
+        changed;
   }
   return changed;
 }
@@ -576,7 +589,8 @@ void PairSpherocylHooke::collect_row(int ii)
   near_count[ii] = c - pair_start[ii];
 }
 
-// each rod's outer pairs, as i or as j (with the other rod), from the outer flags
+// each rod's outer pairs, as i or as j (with the other rod), and each row's, from the outer
+// flags
 void PairSpherocylHooke::index_outer_pairs()
 {
   const int nall = atom->nlocal + atom->nghost;
@@ -591,6 +605,13 @@ void PairSpherocylHooke::index_outer_pairs()
         outer_start[(firstneigh[ilist[ii]][p - pair_start[ii]] & NEIGHMASK) + 1]++;
       }
   for (int a = 0; a < nall; a++) outer_start[a + 1] += outer_start[a];
+  outer_row_start.assign(inum + 1, 0);
+  outer_row_pair.clear();
+  for (int ii = 0; ii < inum; ii++) {
+    for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
+      if (outer[p]) outer_row_pair.push_back(p);
+    outer_row_start[ii + 1] = static_cast<int>(outer_row_pair.size());
+  }
   outer_pair.resize(outer_start[nall]);
   outer_other.resize(outer_start[nall]);
   std::vector<int> fill(outer_start.begin(), outer_start.end() - 1);
@@ -648,11 +669,12 @@ void PairSpherocylHooke::trim(TrimScope scope)
 
   if (scope != TRIM_MOVED) {
     moved.assign(nall, 1);
-    const bool outer_only = scope == TRIM_OUTER_PAIRS;
-    for (int ii = 0; ii < inum; ii++)
-      if (check_row(ii, axis_of(ilist[ii]).data(), outer_only) || scope == TRIM_NEW_LIST)
-        collect_row(ii);
-    if (!outer_only) {
+    if (scope == TRIM_OUTER_PAIRS) {
+      for (int ii = 0; ii < inum; ii++)
+        if (check_row_outer(ii)) collect_row(ii);
+    } else {
+      for (int ii = 0; ii < inum; ii++)
+        if (check_row(ii, axis_of(ilist[ii]).data()) || scope == TRIM_NEW_LIST) collect_row(ii);
       index_outer_pairs();
       outer_x.assign(x[0], x[0] + 3 * nall);
       outer_q.assign(quat[0], quat[0] + 4 * nall);
@@ -1209,7 +1231,8 @@ double PairSpherocylHooke::memory_usage()
   // rod the rest
   const double trimmed_list = bytes(pair_start) + bytes(near_count) + bytes(near) +
       bytes(row_dirty) + bytes(dirty_rows) + bytes(keep) + bytes(outer) + bytes(pair_ii) +
-      bytes(outer_start) + bytes(outer_pair) + bytes(outer_other) + bytes(moved) +
+      bytes(outer_start) + bytes(outer_pair) + bytes(outer_other) + bytes(outer_row_start) +
+      bytes(outer_row_pair) + bytes(moved) +
       bytes(trim_x) + bytes(trim_q) + bytes(outer_x) + bytes(outer_q) + bytes(image_of);
   return Pair::memory_usage() + (double) nmax_count * sizeof(double) + trimmed_list;
 }

@@ -104,6 +104,8 @@ class PairSpherocylHooke : public Pair {
   std::vector<int> pair_ii;                // per pair: its ilist index
   std::vector<int> outer_start;            // per rod: its outer pairs, from outer_start[a] on
   std::vector<int> outer_pair, outer_other;    // per entry: the pair and the other rod
+  std::vector<int> outer_row_start;        // per ilist index: first of its outer pairs in
+  std::vector<int> outer_row_pair;         // outer_row_pair
   std::vector<char> moved;                 // per owned and ghost rod: beyond its reference
   std::vector<double> trim_x, trim_q;      // each rod's near reference position and quaternion
   std::vector<double> outer_x, outer_q;    // the outer references (common to all rods)
@@ -136,7 +138,8 @@ class PairSpherocylHooke : public Pair {
   bool same_box(const std::array<double, 9> &b) const;
   double image_rounding() const;
   bool set_near(int p, int i, bool is_near);
-  bool check_row(int ii, const double ai[3], bool outer_only);
+  bool check_row(int ii, const double ai[3]);
+  bool check_row_outer(int ii);
   std::array<double, 3> axis_of(int a) const;
   void collect_row(int ii);
   double trim_margin() const;
