@@ -59,10 +59,11 @@ static constexpr double DT_WARN = 0.1, DT_ERROR = 0.5;
 
 namespace {
 
-// a rod's axis from a quaternion, read when the pre-filter asks for it
+// a rod's axis from a quaternion, read when the pre-filter asks for it (host data; the
+// host/device mark only lets CUDA builds instantiate the shared kernel for it, as AtomRod)
 struct QuatAxis {
   const double *q;
-  void axis(double a[3]) const { quat_to_axis(q, a); }
+  SPHEROCYL_INLINE void axis(double a[3]) const { quat_to_axis(q, a); }
 };
 
 // moved[i] = 1 for the rods whose axis segment may have moved farther than half since its
@@ -140,7 +141,7 @@ PairSpherocylHooke::PairSpherocylHooke(LAMMPS *lmp) :
     dt(0.0), stats_flag(0), stats_peratom(0), stats_now{0.0, 0.0, 0.0}, onsets_total(0.0),
     contact_count(nullptr), nmax_count(0), trim_mode(TRIM_AUTO),
     trim_skin(-1.0), trim_outer(-1.0), trim_s(0.0), trim_m(0.0), trimmed(false),
-    refs_common(false), images_fixed(false), trim_hmax(0.0), trim_count{0.0, 0.0, 0.0, 0.0}, fix_dummy(nullptr),
+    refs_common(false), refs_outer(false), images_fixed(false), trim_hmax(0.0), trim_count{0.0, 0.0, 0.0, 0.0}, fix_dummy(nullptr),
     fix_history(nullptr), avec(nullptr),
     neighprev(0)
 {
@@ -372,14 +373,22 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
   if (nall == 0) return false;
   const double half = 0.5 * trim_s;
   if (refs_common) {
-    if (common_bound(trim_x, trim_q, trim_box) <= half) return false;
-    // few outer pairs: check them all while no rod can have left its outer reference
-    const int nouter = static_cast<int>(outer_pair.size()) / 2;
-    // (else the rods' own bounds: the common one is loose, and a rod that did leave its
-    // outer reference makes every listed pair be checked again)
-    if (nouter <= RECHECK_ALL_PAIRS * list->inum &&
-        common_bound(outer_x, outer_q, outer_box) <= 0.5 * (trim_m - trim_s)) {
+    const double bound = common_bound(trim_x, trim_q, trim_box);
+    if (bound <= half) return false;
+    // few outer pairs: check them all while no rod can have left its outer reference (the
+    // near references are the outer ones right after a check of every listed pair)
+    const double limit = RECHECK_ALL_PAIRS * list->inum;
+    if (static_cast<int>(outer_pair.size()) / 2 <= limit &&
+        (refs_outer ? bound : common_bound(outer_x, outer_q, outer_box)) <=
+            0.5 * (trim_m - trim_s)) {
       trim(TRIM_OUTER_PAIRS);
+      return true;
+    }
+    // a short list: every listed pair again; a long one: the rods' own bounds (the common
+    // one is loose), so that only a rod that did leave its outer reference remakes the
+    // outer pairs
+    if (pair_start[list->inum] <= limit) {
+      trim(TRIM_ALL_PAIRS);
       return true;
     }
   }
@@ -709,6 +718,7 @@ void PairSpherocylHooke::trim(TrimScope scope)
     moved[a] = 0;
   }
   refs_common = scope != TRIM_MOVED;
+  refs_outer = scope == TRIM_NEW_LIST || scope == TRIM_ALL_PAIRS;
   if (refs_common) box_of(trim_box);
   trim_count[scope] += 1.0;
 }

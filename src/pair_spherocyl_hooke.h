@@ -112,6 +112,7 @@ class PairSpherocylHooke : public Pair {
   std::array<double, 9> trim_box{};        // the box when the rods took a common reference
   std::array<double, 9> outer_box{};       // the box of the outer references
   bool refs_common;        // every rod's near reference is from the same step
+  bool refs_outer;         // the near references are the outer ones (a check of every pair)
   bool images_fixed;       // one proc, the box of the list: each ghost moves with its rod
   std::vector<int> image_of;               // per ghost: the owned rod it is an image of
   std::array<double, 9> image_box{};       // the box when image_of was found

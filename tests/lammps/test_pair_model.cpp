@@ -108,11 +108,11 @@ TEST(PairModel, TrimmedListOfFewPairsRechecksThemAll)
   rod_gas(a, "no", 250, 0.02, 0.2, 0.006, "600 -400 800", "3e19");
   rod_gas(b, "yes", 250, 0.02, 0.2, 0.006, "600 -400 800", "3e19");
   expect_same_trajectories(a, b, 250);
-  // all outer pairs checked again, and rods that left their outer reference (the common
-  // bound is loose) checked one by one, some of them beyond it
+  // all outer pairs checked again, and all listed pairs once the common bound from the outer
+  // references has grown too large
   EXPECT_GT(trims(b, "trim_outer_pairs"), 10.0);
-  EXPECT_GT(trims(b, "trim_moved"), 10.0);
   EXPECT_GT(trims(b, "trim_all_pairs"), 0.0);
+  EXPECT_EQ(trims(b, "trim_moved"), 0.0);
   EXPECT_GT(trims(b, "trim_new_list"), 0.0);
 }
 
