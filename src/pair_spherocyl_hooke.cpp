@@ -141,7 +141,8 @@ PairSpherocylHooke::PairSpherocylHooke(LAMMPS *lmp) :
     dt(0.0), stats_flag(0), stats_peratom(0), stats_now{0.0, 0.0, 0.0}, onsets_total(0.0),
     contact_count(nullptr), nmax_count(0), trim_mode(TRIM_AUTO),
     trim_skin(-1.0), trim_outer(-1.0), trim_s(0.0), trim_m(0.0), trimmed(false),
-    refs_common(false), refs_outer(false), images_fixed(false), trim_hmax(0.0), trim_count{0.0, 0.0, 0.0, 0.0}, fix_dummy(nullptr),
+    refs_common(false), refs_outer(false), images_fixed(false), trim_hmax(0.0),
+    trim_count{0.0, 0.0, 0.0, 0.0}, fix_dummy(nullptr),
     fix_history(nullptr), avec(nullptr),
     neighprev(0)
 {
@@ -482,17 +483,17 @@ double PairSpherocylHooke::image_rounding() const
   return 8.0 * std::numeric_limits<double>::epsilon() * 2.0 * big;
 }
 
-// how close the axis segments of rods a and b are, as the trimmed list sees them: 2 closer
-// than r_a + r_b + trim_s (near), 1 closer than r_a + r_b + trim_m (outer), 0 farther. aa is
-// rod a's axis (a rod that moved checks all its pairs with one axis). Rod a is where it is
-// now (it takes this state as its reference); rod b is at its own near reference unless it
-// also moved this step: a pair left out is then farther than r_a + r_b + trim_s between the
-// two references, and stays apart while each rod is within trim_s / 2 of its own. (Rod b
-// where it is now would not do: b may have moved by up to trim_s / 2 from its reference
-// before the check and by as much back after it, a full trim_s, unseen.) The contact
-// kernel's exact pre-filter first: a pair it rejects is farther apart than the full test
-// would take.
-int PairSpherocylHooke::pair_level(int a, const double aa[3], int b) const
+// the squared distance of the axis segments of rods a and b as the trimmed list sees them,
+// or infinity where the contact kernel's exact pre-filter finds them farther apart than
+// r_a + r_b + margin (what the full test would reject too). aa is rod a's axis (a rod that
+// moved checks all its pairs with one axis). Rod a is where it is now (it takes this state
+// as its reference); rod b is at its own near reference unless it also moved this step: a
+// pair left out is then farther than r_a + r_b + trim_s between the two references, and
+// stays apart while each rod is within trim_s / 2 of its own. (Rod b where it is now would
+// not do: b may have moved by up to trim_s / 2 from its reference before the check and by
+// as much back after it, a full trim_s, unseen.)
+SPHEROCYL_ALWAYS_INLINE inline double
+PairSpherocylHooke::trim_distance2(int a, const double aa[3], int b, double margin) const
 {
   const double *radius = atom->radius, *length = avec->length;
   const double *xa = atom->x[a];
@@ -500,35 +501,31 @@ int PairSpherocylHooke::pair_level(int a, const double aa[3], int b) const
   const double *xb = b_now ? atom->x[b] : &trim_x[3 * b];
   const QuatAxis rb{b_now ? atom->quat[b] : &trim_q[4 * b]};
   const double ha = 0.5 * length[a], hb = 0.5 * length[b];
-  const double Rs = radius[a] + radius[b] + trim_s, Rm = radius[a] + radius[b] + trim_m;
   const double dx[3] = {xa[0] - xb[0], xa[1] - xb[1], xa[2] - xb[2]};
   double ab[3], pa[3], pb[3], dp[3];
-  if (!prefilter_passes(dx, aa, ha, ha + radius[a] + trim_m, rb, hb, hb + radius[b], Rm, ab))
-    return 0;
-  const double d2 = (ha == 0.0 && hb == 0.0)
-      ? dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]
-      : segment_closest_points(xa, aa, ha, xb, ab, hb, pa, pb, dp);
+  if (!prefilter_passes(dx, aa, ha, ha + radius[a] + margin, rb, hb, hb + radius[b],
+                        radius[a] + radius[b] + margin, ab))
+    return std::numeric_limits<double>::infinity();
+  // two spheres: the centres' distance
+  if (ha == 0.0 && hb == 0.0) return dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+  return segment_closest_points(xa, aa, ha, xb, ab, hb, pa, pb, dp);
+}
+
+// how close rods a and b are: 2 closer than r_a + r_b + trim_s (near), 1 closer than
+// r_a + r_b + trim_m (outer), 0 farther
+int PairSpherocylHooke::pair_level(int a, const double aa[3], int b) const
+{
+  const double d2 = trim_distance2(a, aa, b, trim_m);
+  const double Rs = atom->radius[a] + atom->radius[b] + trim_s;
+  const double Rm = atom->radius[a] + atom->radius[b] + trim_m;
   return d2 < Rs * Rs ? 2 : (d2 < Rm * Rm ? 1 : 0);
 }
 
-// whether rods a and b are near (pair_level 2), for an outer pair: the pre-filter at the
-// near margin
+// whether rods a and b are near, for an outer pair (the pre-filter at the near margin)
 bool PairSpherocylHooke::segments_near(int a, const double aa[3], int b) const
 {
-  const double *radius = atom->radius, *length = avec->length;
-  const double *xa = atom->x[a];
-  const bool b_now = moved[b] != 0;
-  const double *xb = b_now ? atom->x[b] : &trim_x[3 * b];
-  const QuatAxis rb{b_now ? atom->quat[b] : &trim_q[4 * b]};
-  const double ha = 0.5 * length[a], hb = 0.5 * length[b];
-  const double R = radius[a] + radius[b] + trim_s;
-  const double dx[3] = {xa[0] - xb[0], xa[1] - xb[1], xa[2] - xb[2]};
-  double ab[3], pa[3], pb[3], dp[3];
-  if (!prefilter_passes(dx, aa, ha, ha + radius[a] + trim_s, rb, hb, hb + radius[b], R, ab))
-    return false;
-  // two spheres: the bounding spheres are the exact test
-  return (ha == 0.0 && hb == 0.0) ||
-      segment_closest_points(xa, aa, ha, xb, ab, hb, pa, pb, dp) < R * R;
+  const double R = atom->radius[a] + atom->radius[b] + trim_s;
+  return trim_distance2(a, aa, b, trim_s) < R * R;
 }
 
 // pair p (row atom i, its jj-th neighbor) near or not; returns true if that changed
@@ -811,7 +808,8 @@ void PairSpherocylHooke::settings(int narg, char **arg)
         error->all(FLERR, "Pair_style spherocyl/hooke trim_skin {} must be >= 0", trim_skin);
       iarg += 2;
     } else if (strcmp(arg[iarg], "trim_outer") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style spherocyl/hooke trim_outer", error);
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style spherocyl/hooke trim_outer", error);
       trim_outer = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(trim_outer >= 0.0))
         error->all(FLERR, "Pair_style spherocyl/hooke trim_outer {} must be >= 0", trim_outer);

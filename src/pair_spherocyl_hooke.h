@@ -128,6 +128,7 @@ class PairSpherocylHooke : public Pair {
   bool trim_needed(bool list_rebuilt);
   enum TrimScope { TRIM_NEW_LIST, TRIM_ALL_PAIRS, TRIM_MOVED, TRIM_OUTER_PAIRS };
   void trim(TrimScope scope);
+  double trim_distance2(int a, const double aa[3], int b, double margin) const;
   int pair_level(int a, const double aa[3], int b) const;
   bool segments_near(int a, const double aa[3], int b) const;
   double common_bound(const std::vector<double> &x0, const std::vector<double> &q0,

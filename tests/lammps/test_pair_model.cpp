@@ -157,7 +157,8 @@ TEST(PairModel, TrimmedListSeesARodThatSwingsBack)
                                                                {-0.08, -0.06}, {0.04, -0.06}})
         rods.push_back({1, 0.01, 0.1, 2600, {xz[0], 0, xz[1]}, {0, 1, 0}, {0, 0, 0}, {0, 0, 0}});
       setup_rods(l, rods,
-                 std::string("spherocyl/hooke neigh_trim ") + trim + " trim_skin 0.004 trim_outer 1",
+                 std::string("spherocyl/hooke neigh_trim ") + trim +
+                     " trim_skin 0.004 trim_outer 1",
                  {"* * kn 2e5 en 0.8"}, -0.5, 0.5);
       // rod 2: out to +A over steps 1010-1100, back to -A over 1605-1665
       l.cmds({"neighbor 0.02 bin", "group a id 1", "group b id 2", "fix 1 a nve/fincham",
@@ -241,8 +242,9 @@ TEST(PairModel, BadKeywords)
             std::string::npos);
   EXPECT_NE(l.error_of("pair_style spherocyl/hooke trim_skin -1").find("must be >= 0"),
             std::string::npos);
-  EXPECT_NE(l.error_of("pair_style spherocyl/hooke trim_outer -0.1").find("trim_outer -0.1 must be"),
-            std::string::npos);
+  EXPECT_NE(
+      l.error_of("pair_style spherocyl/hooke trim_outer -0.1").find("trim_outer -0.1 must be"),
+      std::string::npos);
   EXPECT_NE(l.error_of("pair_style spherocyl/hooke neigh_trim maybe").find("maybe"),
             std::string::npos);
   Lammps m;
