@@ -604,20 +604,18 @@ void PairSpherocylHooke::index_outer_pairs()
   const int *ilist = list->ilist;
   int **firstneigh = list->firstneigh;
   outer_start.assign(nall + 1, 0);
-  for (int ii = 0; ii < inum; ii++)
-    for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
-      if (outer[p]) {
-        outer_start[ilist[ii] + 1]++;
-        outer_start[(firstneigh[ilist[ii]][p - pair_start[ii]] & NEIGHMASK) + 1]++;
-      }
-  for (int a = 0; a < nall; a++) outer_start[a + 1] += outer_start[a];
   outer_row_start.assign(inum + 1, 0);
   outer_row_pair.clear();
   for (int ii = 0; ii < inum; ii++) {
     for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
-      if (outer[p]) outer_row_pair.push_back(p);
+      if (outer[p]) {
+        outer_row_pair.push_back(p);
+        outer_start[ilist[ii] + 1]++;
+        outer_start[(firstneigh[ilist[ii]][p - pair_start[ii]] & NEIGHMASK) + 1]++;
+      }
     outer_row_start[ii + 1] = static_cast<int>(outer_row_pair.size());
   }
+  for (int a = 0; a < nall; a++) outer_start[a + 1] += outer_start[a];
   outer_pair.resize(outer_start[nall]);
   outer_other.resize(outer_start[nall]);
   std::vector<int> fill(outer_start.begin(), outer_start.end() - 1);
