@@ -140,7 +140,10 @@ void PairSpherocylHookeKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
   d_ext_type = k_ext_type.template view<DeviceType>();
   if (neighbor->ago == 0) check_extents_kk();
 
-  if (stats_peratom) {
+  // onsets are counted in every force call; the contacts now, the overlaps and the per-atom
+  // counts (a reduction) only on the steps a contacts compute is due
+  const bool sums = stats_flag && contact_sums_wanted();
+  if (sums && stats_peratom) {
     if ((int) k_count.extent(0) < nall) k_count = decltype(k_count)("pair:contact_count", atom->nmax);
     d_count = k_count.template view<DeviceType>();
     Kokkos::deep_copy(d_count, 0.0);
@@ -162,32 +165,38 @@ void PairSpherocylHookeKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
     d_firstshear = fix_historyKK->k_firstvalue.template view<DeviceType>();
   }
 
-  SpherocylPairSums sums;
+  SpherocylPairSums psums;
   const int ev = (eflag_global || vflag_global) ? 1 : 0;
   if (neighflag == FULL) {
-    if (ev) launch<FULL, 0, 0, 1>(inum, sums);
-    else launch<FULL, 0, 0, 0>(inum, sums);
+    if (ev) launch<FULL, 0, 0, 1>(inum, psums);
+    else launch<FULL, 0, 0, 0>(inum, psums);
   } else if (neighflag == HALFTHREAD) {
-    if (stats_flag) {
-      if (ev) launch<HALFTHREAD, 1, 1, 1>(inum, sums);
-      else launch<HALFTHREAD, 1, 1, 0>(inum, sums);
+    if (sums) {
+      if (ev) launch<HALFTHREAD, 1, STATS_SUMS, 1>(inum, psums);
+      else launch<HALFTHREAD, 1, STATS_SUMS, 0>(inum, psums);
+    } else if (stats_flag) {
+      if (ev) launch<HALFTHREAD, 1, STATS_ONSETS, 1>(inum, psums);
+      else launch<HALFTHREAD, 1, STATS_ONSETS, 0>(inum, psums);
     } else if (use_history) {
-      if (ev) launch<HALFTHREAD, 1, 0, 1>(inum, sums);
-      else launch<HALFTHREAD, 1, 0, 0>(inum, sums);
+      if (ev) launch<HALFTHREAD, 1, 0, 1>(inum, psums);
+      else launch<HALFTHREAD, 1, 0, 0>(inum, psums);
     } else {
-      if (ev) launch<HALFTHREAD, 0, 0, 1>(inum, sums);
-      else launch<HALFTHREAD, 0, 0, 0>(inum, sums);
+      if (ev) launch<HALFTHREAD, 0, 0, 1>(inum, psums);
+      else launch<HALFTHREAD, 0, 0, 0>(inum, psums);
     }
   } else {
-    if (stats_flag) {
-      if (ev) launch<HALF, 1, 1, 1>(inum, sums);
-      else launch<HALF, 1, 1, 0>(inum, sums);
+    if (sums) {
+      if (ev) launch<HALF, 1, STATS_SUMS, 1>(inum, psums);
+      else launch<HALF, 1, STATS_SUMS, 0>(inum, psums);
+    } else if (stats_flag) {
+      if (ev) launch<HALF, 1, STATS_ONSETS, 1>(inum, psums);
+      else launch<HALF, 1, STATS_ONSETS, 0>(inum, psums);
     } else if (use_history) {
-      if (ev) launch<HALF, 1, 0, 1>(inum, sums);
-      else launch<HALF, 1, 0, 0>(inum, sums);
+      if (ev) launch<HALF, 1, 0, 1>(inum, psums);
+      else launch<HALF, 1, 0, 0>(inum, psums);
     } else {
-      if (ev) launch<HALF, 0, 0, 1>(inum, sums);
-      else launch<HALF, 0, 0, 0>(inum, sums);
+      if (ev) launch<HALF, 0, 0, 1>(inum, psums);
+      else launch<HALF, 0, 0, 0>(inum, psums);
     }
   }
 
@@ -195,13 +204,16 @@ void PairSpherocylHookeKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
     fix_historyKK->k_firstflag.template modify<DeviceType>();
     fix_historyKK->k_firstvalue.template modify<DeviceType>();
   }
-  if (stats_peratom) k_count.template modify<DeviceType>();
+  if (sums) {
+    stats_step = update->ntimestep;
+    if (stats_peratom) k_count.template modify<DeviceType>();
+  }
 
   copymode = 0;
 
-  if (eflag_global) eng_vdwl += sums.ev.evdwl;
+  if (eflag_global) eng_vdwl += psums.ev.evdwl;
   if (vflag_global)
-    for (int k = 0; k < 6; k++) virial[k] += sums.ev.v[k];
+    for (int k = 0; k < 6; k++) virial[k] += psums.ev.v[k];
 }
 
 /* ----------------------------------------------------------------------
@@ -229,16 +241,17 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::check_ext
 
 /* ----------------------------------------------------------------------
    one launch of the contact loop: a plain loop, or a reduction for energy/virial (to the
-   host, as LAMMPS's pair styles) or for the contact statistics only (into a device view; the
-   kernel adds onsets to the device's running total: no host round trip)
+   host, as LAMMPS's pair styles) or for the sums of the contact statistics only (into a
+   device view); the kernel adds onsets to the device's running total: no host round trip
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
 template <int NEIGHFLAG, int HISTORY, int STATS, int EVFLAG>
 void PairSpherocylHookeKokkos<DeviceType>::launch(int inum, SpherocylPairSums &sums)
 {
-  // a full list never writes j, whatever newton says
-  if (NEIGHFLAG != FULL && newton_pair_kk)
+  // a full list never writes j, whatever newton says; the history needs newton off
+  // (init_style)
+  if (NEIGHFLAG != FULL && !HISTORY && newton_pair_kk)
     launch_tagged<TagPairSpherocylHookeCompute<NEIGHFLAG, 1, HISTORY, STATS, EVFLAG>, STATS,
                   EVFLAG>(inum, sums);
   else
@@ -253,8 +266,8 @@ void PairSpherocylHookeKokkos<DeviceType>::launch_tagged(int inum, SpherocylPair
   auto policy = Kokkos::RangePolicy<DeviceType, Tag>(0, inum);
   if (EVFLAG) {
     Kokkos::parallel_reduce(policy, *this, sums);
-    if (STATS) Kokkos::deep_copy(d_sums, sums);
-  } else if (STATS) {
+    if (STATS == STATS_SUMS) Kokkos::deep_copy(d_sums, sums);
+  } else if (STATS == STATS_SUMS) {
     Kokkos::parallel_reduce(policy, *this, d_sums);
   } else {
     Kokkos::parallel_for(policy, *this);
@@ -343,14 +356,16 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
       ContactStats st = {0.0, 0.0, 0.0};
       count_contact(st, w, was_touching || !settings_kk.update_history, res.g.delta,
                     ri.shape().radius, rods.radius(j));
-      sums.contacts += st.contacts;
-      sums.overlap += st.overlap;
       // onsets are rare: straight into the running total (sums of 1 and 1/2, exact in any
       // order), no second kernel per step
       if (st.onsets != 0.0) Kokkos::atomic_add(&d_onsets_total(), st.onsets);
-      if (stats_peratom) {
-        count_i += 1.0;
-        if (NEIGHFLAG != FULL && j < nlocal) a_count(j) += 1.0;
+      if (STATS == STATS_SUMS) {
+        sums.contacts += st.contacts;
+        sums.overlap += st.overlap;
+        if (stats_peratom) {
+          count_i += 1.0;
+          if (NEIGHFLAG != FULL && j < nlocal) a_count(j) += 1.0;
+        }
       }
     }
     if (EVFLAG) {
@@ -374,7 +389,7 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
     a_f(i, k) += fi[k];
     a_torque(i, k) += ti[k];
   }
-  if (STATS && stats_peratom) a_count(i) += count_i;
+  if (STATS == STATS_SUMS && stats_peratom) a_count(i) += count_i;
 }
 
 template <class DeviceType>

@@ -22,6 +22,10 @@ namespace LAMMPS_NS {
 
 template <class DeviceType> class FixNeighHistoryKokkos;
 
+// STATS of the contact loop: no statistics, onsets only (every force call once a contacts
+// compute exists), onsets and the sums of the contacts now (the steps the compute is due)
+enum { STATS_NONE = 0, STATS_ONSETS = 1, STATS_SUMS = 2 };
+
 template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int STATS, int EVFLAG>
 struct TagPairSpherocylHookeCompute {};
 
@@ -44,8 +48,9 @@ struct SpherocylPairSums {
 // lists (no atomics, each contact twice) and half lists (atomics on j, each contact once) for
 // frictionless contacts; the contact history (fix neigh/history/kk: friction, contact
 // statistics) needs a half list with newton off, as gran/hooke/history/kk does. The contact
-// statistics stay on the device: reduced into a device view every force call, read by the
-// compute only when it is invoked.
+// statistics stay on the device: onsets added to a device total in every force call, the
+// contacts now and overlaps reduced into a device view only on the steps a contacts compute
+// is due (Compute::matchstep), read by the compute only when it is invoked.
 template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocylHooke {
  public:
   typedef DeviceType device_type;
@@ -88,8 +93,8 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   Kokkos::DualView<double *, Kokkos::LayoutRight, DeviceType> k_ext_type;
   typename Kokkos::DualView<double *, Kokkos::LayoutRight, DeviceType>::t_dev d_ext_type;
 
-  // contact statistics on the device: the last force call's sums, the onsets since counting
-  // began (d_onsets_total), the contacts of each atom
+  // contact statistics on the device: the sums of the last force call that made them
+  // (stats_step), the onsets since counting began (d_onsets_total), the contacts of each atom
   Kokkos::View<SpherocylPairSums, DeviceType> d_sums;
   Kokkos::View<double, DeviceType> d_onsets_total;
   Kokkos::DualView<double *, Kokkos::LayoutRight, DeviceType> k_count;

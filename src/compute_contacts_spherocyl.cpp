@@ -33,6 +33,9 @@ ComputeContactsSpherocyl::ComputeContactsSpherocyl(LAMMPS *lmp, int narg, char *
     }
   }
 
+  // LAMMPS tells the compute the steps it will be invoked on (addstep): the /kk pair style
+  // sums the contacts only on those
+  timeflag = 1;
   vector_flag = 1;
   size_vector = NVALUES;
   extvector = 0;
@@ -92,9 +95,19 @@ double ComputeContactsSpherocyl::global_onsets()
    of the group)
 ------------------------------------------------------------------------- */
 
+void ComputeContactsSpherocyl::check_current()
+{
+  if (pair->contact_sums_step() != update->ntimestep)
+    error->all(FLERR, "Compute contacts/spherocyl {} invoked on step {}, but the pair style "
+               "summed the contacts last on step {}: use it from thermo output, dumps, fix "
+               "ave/*, fix halt or fix print, which schedule it", id, update->ntimestep,
+               pair->contact_sums_step());
+}
+
 void ComputeContactsSpherocyl::compute_vector()
 {
   invoked_vector = update->ntimestep;
+  check_current();
   const auto s = pair->contact_stats();
   const double mine[3] = {s.contacts, s.onsets, s.overlap};
   double all[3];
@@ -110,6 +123,7 @@ void ComputeContactsSpherocyl::compute_vector()
 void ComputeContactsSpherocyl::compute_peratom()
 {
   invoked_peratom = update->ntimestep;
+  check_current();
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->grow(counts, nmax, "contacts/spherocyl:counts");

@@ -38,6 +38,7 @@ class ComputeContactsSpherocyl : public Compute {
 
   class PairSpherocylHooke *find_pair();
   double global_onsets();
+  void check_current();    // error unless the pair summed the contacts at this step
 };
 
 }    // namespace LAMMPS_NS

@@ -7,6 +7,7 @@
 #include "atom.h"
 #include "atom_vec_spherocyl.h"
 #include "comm.h"
+#include "compute.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_dummy.h"
@@ -17,6 +18,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "output.h"
 #include "spherocyl_atom_rod.h"
 #include "spherocyl_clones.h"
 #include "spherocyl_coeffs.h"
@@ -138,7 +140,7 @@ SPHEROCYL_CLONES double max_abs_diff(const double *__restrict a, const double *_
 PairSpherocylHooke::PairSpherocylHooke(LAMMPS *lmp) :
     Pair(lmp), coeffs(nullptr), cut(nullptr), extent_type(nullptr), damping_mode(DAMP_REDUCED),
     limit_damping(0), parallel_angle(PARALLEL_ANGLE_DEFAULT), timestep_check(1), use_history(0),
-    dt(0.0), stats_flag(0), stats_peratom(0), stats_now{0.0, 0.0, 0.0}, onsets_total(0.0),
+    dt(0.0), stats_flag(0), stats_peratom(0), stats_now{0.0, 0.0, 0.0}, stats_step(-1), onsets_total(0.0),
     contact_count(nullptr), nmax_count(0), trim_mode(TRIM_AUTO),
     trim_skin(-1.0), trim_outer(-1.0), trim_s(0.0), trim_m(0.0), trimmed(false),
     refs_common(false), refs_outer(false), images_fixed(false), trim_hmax(0.0),
@@ -289,6 +291,7 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
 
   if (stats_flag) {
     stats_now = stats;
+    stats_step = update->ntimestep;
     onsets_total += stats.onsets;
     if (stats_peratom && newton_pair) comm->reverse_comm(this);
   }
@@ -740,6 +743,17 @@ void PairSpherocylHooke::request_contact_stats(bool per_atom)
   if (per_atom) stats_peratom = 1;
 }
 
+bool PairSpherocylHooke::contact_sums_wanted()
+{
+  if (update->setupflag) return true;
+  const bigint n = update->ntimestep;
+  bool want = output->any_time_dumps && output->next_time_dump_any == n;
+  // every compute asked: matchstep() also drops the steps that have passed
+  for (auto *c : stats_computes)
+    if (c->matchstep(n)) want = true;
+  return want;
+}
+
 ContactStats PairSpherocylHooke::contact_stats()
 {
   return {stats_now.contacts, onsets_total, stats_now.overlap};
@@ -928,6 +942,8 @@ void PairSpherocylHooke::init_style()
   if (domain->dimension != 3) error->all(FLERR, "Pair style spherocyl/hooke requires a 3d simulation");
 
   use_history = history_needed() ? 1 : 0;
+  // computes exist before the run's init (defined after the pair, deleted only between runs)
+  stats_computes = modify->get_compute_by_style("^contacts/spherocyl");
 
   // a plain cutoff list: size lists would use only the cap radius
   if (use_history) neighbor->add_request(this, NeighConst::REQ_HISTORY);

@@ -52,11 +52,18 @@ class PairSpherocylHooke : public Pair {
   // compute asked for them (they need the contact history: a pair touching at the previous
   // step is not a new collision)
   void request_contact_stats(bool per_atom);
+  // whether this step's force call must sum the contacts now: in setup, and on the steps
+  // LAMMPS scheduled a contacts compute for (thermo, dumps, fix ave/*, fix halt and fix print
+  // call addstep_compute, as for the energy tallies of compute pe)
+  bool contact_sums_wanted();
   // this proc's totals: pairs in contact at the last force call, onsets since the pair
   // style began counting, sum of delta / mean cap radius over the contacts
   virtual SpherocylKernel::ContactStats contact_stats();
   // contacts of each owned atom at the last force call (nullptr unless per_atom was asked)
   virtual double *contact_counts();
+  // the step of the last force call that summed the contacts now, the overlaps and the
+  // per-atom counts (every call on the CPU; on /kk only the steps a compute is due)
+  bigint contact_sums_step() const { return stats_step; }
 
   enum { DAMP_REDUCED = 0, DAMP_EFFECTIVE = 1 };
 
@@ -74,6 +81,8 @@ class PairSpherocylHooke : public Pair {
 
   int stats_flag, stats_peratom;
   SpherocylKernel::ContactStats stats_now;    // last force call (contacts, overlap)
+  bigint stats_step;                          // step of stats_now (-1: none yet)
+  std::vector<class Compute *> stats_computes;    // the contacts/spherocyl computes
   double onsets_total;                        // since counting began
   double *contact_count;                      // per atom, owned and ghost
   int nmax_count;

@@ -25,6 +25,23 @@ def compare_stats(a, nf):
         print(f'FAIL: stats neigh {nf}: contact counts differ or no onsets, or overlap '
               f'{dov:.3e} >= {a.tol}')
         return False
+    # every 7 steps through fix ave/time: contacts, mean overlap, sum of the per-atom counts
+    rows = []
+    for side in ('cpu.stats', f'kk.stats.{nf}'):
+        with open(os.path.join(a.workdir, f'dump.{side}.ave')) as f:
+            rows.append([[float(w) for w in ln.split()] for ln in f if ln[0] != '#'])
+    cr, gr = rows
+    steps = [int(r[0]) for r in cr]
+    same = len(cr) == len(gr) and all(x[0] == y[0] and x[1] == y[1] and x[3] == y[3]
+                                     for x, y in zip(cr, gr))
+    dov7 = max(abs(x[2] - y[2]) / max(abs(x[2]), 1e-300) for x, y in zip(cr, gr))
+    sums = all(x[3] == 2 * x[1] for x in cr)
+    print(f'stats        neigh {nf}: every 7 steps ({len(cr)} rows, steps {steps[0]}..'
+          f'{steps[-1]}): contacts {[int(x[1]) for x in cr[:6]]}... equal {same}, per-atom '
+          f'counts sum to 2 x contacts {sums}, mean overlap relative difference {dov7:.2e}')
+    if not (same and sums and dov7 < a.tol and any(x[1] > 0 for x in cr)):
+        print(f'FAIL: stats neigh {nf}: the statistics every 7 steps differ')
+        return False
     return True
 
 
