@@ -5,6 +5,7 @@
 #include "atom_vec_spherocyl.h"
 
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "spherocyl_guards.h"
 #include "spherocyl_inertia.h"
@@ -19,6 +20,8 @@ static constexpr char LENGTH_FIELD[] = "length";
 static constexpr char DENSITY_FIELD[] = "density";
 static constexpr char FINCHAM_HALF_FIELD[] = "fincham_half";
 static constexpr char FINCHAM_FULL_FIELD[] = "fincham_full";
+// doubles per atom of the forward communication with velocities: x, v, quat, omega
+static constexpr int COMM_VEL = 13;
 
 /* ---------------------------------------------------------------------- */
 
@@ -44,6 +47,8 @@ AtomVecSpherocyl::AtomVecSpherocyl(LAMMPS *lmp) :
                  FINCHAM_HALF_FIELD, FINCHAM_FULL_FIELD};
   fields_copy = {"radius", "rmass", "omega", "quat", LENGTH_FIELD, DENSITY_FIELD,
                  FINCHAM_HALF_FIELD, FINCHAM_FULL_FIELD};
+  // pack_comm_vel(), unpack_comm_vel(), pack_reverse() and unpack_reverse() write these by
+  // hand (init() checks the sizes)
   fields_comm = {"quat"};
   fields_comm_vel = {"quat", "omega"};
   fields_reverse = {"torque"};
@@ -95,6 +100,11 @@ void AtomVecSpherocyl::init()
 {
   AtomVec::init();
   SpherocylGuards::check(lmp, this);
+  // x and size_velocity (v and fields_comm_vel) forward, size_reverse (f and torque) back
+  if (3 + size_velocity != COMM_VEL || size_reverse != 6)
+    error->all(FLERR, "Atom style spherocyl: its communicated fields (3 + {}, {}) are not the "
+               "{} and 6 doubles its pack functions write", size_velocity, size_reverse,
+               COMM_VEL);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -105,6 +115,78 @@ void AtomVecSpherocyl::grow_pointers()
   rmass = atom->rmass;
   omega = atom->omega;
   quat = atom->quat;
+}
+
+/* ----------------------------------------------------------------------
+   forward communication with velocities: x (shifted by the periodic image), v, quat, omega
+   of each atom, 13 doubles. The generic AtomVec code walks the field list once per field,
+   with a row pointer per atom and field; this is the same data in one pass (about a third
+   of the instructions, doc/atom_style_spherocyl.rst). Under fix deform remap v, the generic
+   code on both sides (it also shifts v).
+------------------------------------------------------------------------- */
+
+int AtomVecSpherocyl::pack_comm_vel(int n, int *list, double *buf, int pbc_flag, int *pbc)
+{
+  if (deform_vremap) return AtomVec::pack_comm_vel(n, list, buf, pbc_flag, pbc);
+  double d[3] = {0.0, 0.0, 0.0};
+  if (pbc_flag) {
+    d[0] = pbc[0] * domain->xprd;
+    d[1] = pbc[1] * domain->yprd;
+    d[2] = pbc[2] * domain->zprd;
+    if (domain->triclinic) {
+      d[0] += pbc[5] * domain->xy + pbc[4] * domain->xz;
+      d[1] += pbc[3] * domain->yz;
+    }
+  }
+  const double *xa = atom->x[0], *va = atom->v[0], *qa = atom->quat[0], *wa = atom->omega[0];
+  double *b = buf;
+  for (int i = 0; i < n; i++, b += COMM_VEL) {
+    const int j = list[i];
+    for (int k = 0; k < 3; k++) b[k] = xa[3 * j + k] + d[k];
+    for (int k = 0; k < 3; k++) b[3 + k] = va[3 * j + k];
+    for (int k = 0; k < 4; k++) b[6 + k] = qa[4 * j + k];
+    for (int k = 0; k < 3; k++) b[10 + k] = wa[3 * j + k];
+  }
+  return COMM_VEL * n;
+}
+
+void AtomVecSpherocyl::unpack_comm_vel(int n, int first, double *buf)
+{
+  if (deform_vremap) {
+    AtomVec::unpack_comm_vel(n, first, buf);
+    return;
+  }
+  double *xa = atom->x[0], *va = atom->v[0], *qa = atom->quat[0], *wa = atom->omega[0];
+  const double *b = buf;
+  for (int i = first; i < first + n; i++, b += COMM_VEL) {
+    for (int k = 0; k < 3; k++) xa[3 * i + k] = b[k];
+    for (int k = 0; k < 3; k++) va[3 * i + k] = b[3 + k];
+    for (int k = 0; k < 4; k++) qa[4 * i + k] = b[6 + k];
+    for (int k = 0; k < 3; k++) wa[3 * i + k] = b[10 + k];
+  }
+}
+
+// reverse communication: f and torque of each ghost, 6 doubles
+int AtomVecSpherocyl::pack_reverse(int n, int first, double *buf)
+{
+  const double *fa = atom->f[0], *ta = atom->torque[0];
+  double *b = buf;
+  for (int i = first; i < first + n; i++, b += 6) {
+    for (int k = 0; k < 3; k++) b[k] = fa[3 * i + k];
+    for (int k = 0; k < 3; k++) b[3 + k] = ta[3 * i + k];
+  }
+  return 6 * n;
+}
+
+void AtomVecSpherocyl::unpack_reverse(int n, int *list, double *buf)
+{
+  double *fa = atom->f[0], *ta = atom->torque[0];
+  const double *b = buf;
+  for (int i = 0; i < n; i++, b += 6) {
+    const int j = list[i];
+    for (int k = 0; k < 3; k++) fa[3 * j + k] += b[k];
+    for (int k = 0; k < 3; k++) ta[3 * j + k] += b[3 + k];
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -32,6 +32,12 @@ class AtomVecSpherocyl : virtual public AtomVec {
   void pack_data_pre(int) override;
   void pack_data_post(int) override;
   int property_atom(const std::string &) override;
+  // the per-step communication (comm_modify vel yes, which the pair style requires) in one
+  // pass per atom: the same values as the generic field-by-field AtomVec code, interleaved
+  int pack_comm_vel(int, int *, double *, int, int *) override;
+  void unpack_comm_vel(int, int, double *) override;
+  int pack_reverse(int, int, double *) override;
+  void unpack_reverse(int, int *, double *) override;
   void pack_property_atom(int, double *, int, int) override;
 
   // per-atom cylinder length (0 = sphere) and density; registered with Atom

@@ -321,9 +321,7 @@ template <class Fn> void PairSpherocylHooke::for_each_pair(Fn fn)
 {
   const int inum = list->inum;
   if (trimmed) {
-    for (int ii = 0; ii < inum; ii++)
-      for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++)
-        fn(ii, near[k].jj, near[k].j);
+    for (const FlatPair &e : near_flat) fn(e.ii, e.jj, e.j);
   } else {
     const int *ilist = list->ilist, *numneigh = list->numneigh;
     int **firstneigh = list->firstneigh;
@@ -598,6 +596,14 @@ void PairSpherocylHooke::collect_row(int ii)
   near_count[ii] = c - pair_start[ii];
 }
 
+void PairSpherocylHooke::flatten_near()
+{
+  near_flat.clear();
+  for (int ii = 0; ii < list->inum; ii++)
+    for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++)
+      near_flat.push_back({ii, near[k].jj, near[k].j});
+}
+
 // each rod's outer pairs, as i or as j (with the other rod), and each row's, from the outer
 // flags
 void PairSpherocylHooke::index_outer_pairs()
@@ -683,8 +689,10 @@ void PairSpherocylHooke::trim(TrimScope scope)
       for (int ii = 0; ii < inum; ii++)
         if (check_row(ii, axis_of(ilist[ii]).data()) || scope == TRIM_NEW_LIST) collect_row(ii);
       index_outer_pairs();
-      outer_x.assign(x[0], x[0] + 3 * nall);
-      outer_q.assign(quat[0], quat[0] + 4 * nall);
+      if (nall > 0) {
+        outer_x.assign(x[0], x[0] + 3 * nall);
+        outer_q.assign(quat[0], quat[0] + 4 * nall);
+      }
       box_of(outer_box);
     }
   } else {
@@ -708,12 +716,22 @@ void PairSpherocylHooke::trim(TrimScope scope)
       row_dirty[ii] = 0;
     }
   }
+  if (scope != TRIM_MOVED || !dirty_rows.empty()) flatten_near();
 
-  for (int a = 0; a < nall; a++) {
-    if (!moved[a]) continue;
-    for (int k = 0; k < 3; k++) trim_x[3 * a + k] = x[a][k];
-    for (int k = 0; k < 4; k++) trim_q[4 * a + k] = quat[a][k];
-    moved[a] = 0;
+  if (scope != TRIM_MOVED) {
+    // every rod was checked where it is: all take their present state (the arrays are flat)
+    if (nall > 0) {
+      trim_x.assign(x[0], x[0] + 3 * nall);
+      trim_q.assign(quat[0], quat[0] + 4 * nall);
+    }
+    moved.assign(nall, 0);
+  } else {
+    for (int a = 0; a < nall; a++) {
+      if (!moved[a]) continue;
+      for (int k = 0; k < 3; k++) trim_x[3 * a + k] = x[a][k];
+      for (int k = 0; k < 4; k++) trim_q[4 * a + k] = quat[a][k];
+      moved[a] = 0;
+    }
   }
   refs_common = scope != TRIM_MOVED;
   refs_outer = scope == TRIM_NEW_LIST || scope == TRIM_ALL_PAIRS;
@@ -1252,7 +1270,7 @@ double PairSpherocylHooke::memory_usage()
   // the trimmed list: per pair keep, outer, near, pair_ii; per outer pair two entries; per
   // rod the rest
   const double trimmed_list = bytes(pair_start) + bytes(near_count) + bytes(near) +
-      bytes(row_dirty) + bytes(dirty_rows) + bytes(keep) + bytes(outer) + bytes(pair_ii) +
+      bytes(near_flat) + bytes(row_dirty) + bytes(dirty_rows) + bytes(keep) + bytes(outer) + bytes(pair_ii) +
       bytes(outer_start) + bytes(outer_pair) + bytes(outer_other) + bytes(outer_row_start) +
       bytes(outer_row_pair) + bytes(moved) +
       bytes(trim_x) + bytes(trim_q) + bytes(outer_x) + bytes(outer_q) + bytes(image_of);

@@ -106,6 +106,11 @@ class PairSpherocylHooke : public Pair {
     int j;     // the list entry there (j and special bits)
   };
   std::vector<NearPair> near;              // row ii's near pairs from pair_start[ii] on
+  struct FlatPair {
+    int ii, jj, j;    // the row (ilist index) and NearPair
+  };
+  // all near pairs in list order, what the force loop reads (most rows of a gas have none)
+  std::vector<FlatPair> near_flat;
   std::vector<char> row_dirty;             // per ilist index: a pair changed this step
   std::vector<int> dirty_rows;
   std::vector<char> keep;                  // per pair of the neighbor list: near or not
@@ -153,6 +158,7 @@ class PairSpherocylHooke : public Pair {
   bool check_row_outer(int ii);
   std::array<double, 3> axis_of(int a) const;
   void collect_row(int ii);
+  void flatten_near();    // near_flat from the rows' near pairs
   double trim_margin() const;
   double trim_outer_margin(double s) const;
   template <class Fn> void for_each_pair(Fn fn);

@@ -3,9 +3,11 @@
 // write_data / read_data round trip, restart round trip, spherocyl/set, bad input errors.
 #include "lammps_fixture.h"
 
+#include "atom_vec_spherocyl.h"
 #include "spherocyl_inertia.h"
 
 #include <cmath>
+#include <vector>
 
 using namespace SpherocylTest;
 
@@ -220,3 +222,66 @@ INSTANTIATE_TEST_SUITE_P(
                       BadLine{"1 1 0.02 0.04 2600 0 0 0 0 0 0 0", "Invalid quaternion"},
                       BadLine{"1 1 0.02 0.04 2600 0 0 0 1 0 0", "Incorrect format in Atoms"},
                       BadLine{"1 1 0.02 abc 2600 0 0 0 1 0 0 0", "Expected floating point"}));
+
+// the style's own forward (with velocities) and reverse communication: the values of the
+// generic field-by-field AtomVec code (x shifted by the image, v, quat, omega; f, torque)
+TEST(AtomStyle, CommPackMatchesGenericFields)
+{
+  Lammps l;
+  const std::string f = temp_path("in.data");
+  write_file(f, DATA);
+  setup(l, f);
+  LAMMPS_NS::Atom *atom = l.atom();
+  auto *avec = LAMMPS_NS::AtomVecSpherocyl::of(atom);
+  ASSERT_NE(avec, nullptr);
+  const int nlocal = atom->nlocal, n = 3;
+  avec->grow(nlocal + 2 * n);
+  int list[n] = {l.index_of(3), l.index_of(1), l.index_of(2)};
+  int pbc[6] = {1, 0, -1, 0, 0, 0};
+  std::vector<double> ours(13 * n), generic(13 * n);
+  ASSERT_EQ(avec->pack_comm_vel(n, list, ours.data(), 1, pbc), 13 * n);
+  ASSERT_EQ(avec->AtomVec::pack_comm_vel(n, list, generic.data(), 1, pbc), 13 * n);
+  // generic: x and v of each atom, then quat of each, then omega of each
+  for (int i = 0; i < n; i++) {
+    for (int k = 0; k < 6; k++) EXPECT_EQ(ours[13 * i + k], generic[6 * i + k]);
+    for (int k = 0; k < 4; k++) EXPECT_EQ(ours[13 * i + 6 + k], generic[6 * n + 4 * i + k]);
+    for (int k = 0; k < 3; k++) EXPECT_EQ(ours[13 * i + 10 + k], generic[10 * n + 3 * i + k]);
+  }
+  // unpacked into ghost slots: each ghost is its atom, x shifted by the periodic image
+  avec->unpack_comm_vel(n, nlocal, ours.data());
+  for (int i = 0; i < n; i++) {
+    const int g = nlocal + i, j = list[i];
+    EXPECT_EQ(atom->x[g][0], atom->x[j][0] + 2.0);
+    EXPECT_EQ(atom->x[g][1], atom->x[j][1]);
+    EXPECT_EQ(atom->x[g][2], atom->x[j][2] - 2.0);
+    for (int k = 0; k < 3; k++) EXPECT_EQ(atom->v[g][k], atom->v[j][k]);
+    for (int k = 0; k < 4; k++) EXPECT_EQ(atom->quat[g][k], atom->quat[j][k]);
+    for (int k = 0; k < 3; k++) EXPECT_EQ(atom->omega[g][k], atom->omega[j][k]);
+  }
+  // reverse: the ghosts' f and torque added to their atoms, as the generic code adds them
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < 3; k++) {
+      atom->f[nlocal + i][k] = 1.0 + i + 0.25 * k;
+      atom->torque[nlocal + i][k] = -2.0 - i + 0.5 * k;
+    }
+  std::vector<double> rev(6 * n), rev_generic(6 * n);
+  ASSERT_EQ(avec->pack_reverse(n, nlocal, rev.data()), 6 * n);
+  ASSERT_EQ(avec->AtomVec::pack_reverse(n, nlocal, rev_generic.data()), 6 * n);
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < 3; k++) {
+      EXPECT_EQ(rev[6 * i + k], rev_generic[3 * i + k]);
+      EXPECT_EQ(rev[6 * i + 3 + k], rev_generic[3 * n + 3 * i + k]);
+    }
+  std::vector<double> f0(3 * n), t0(3 * n);
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < 3; k++) {
+      f0[3 * i + k] = atom->f[list[i]][k];
+      t0[3 * i + k] = atom->torque[list[i]][k];
+    }
+  avec->unpack_reverse(n, list, rev.data());
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < 3; k++) {
+      EXPECT_EQ(atom->f[list[i]][k], f0[3 * i + k] + atom->f[nlocal + i][k]);
+      EXPECT_EQ(atom->torque[list[i]][k], t0[3 * i + k] + atom->torque[nlocal + i][k]);
+    }
+}
