@@ -120,9 +120,9 @@ void AtomVecSpherocyl::grow_pointers()
 /* ----------------------------------------------------------------------
    forward communication with velocities: x (shifted by the periodic image), v, quat, omega
    of each atom, 13 doubles. The generic AtomVec code walks the field list once per field,
-   with a row pointer per atom and field; this is the same data in one pass (about a third
-   of the instructions, doc/atom_style_spherocyl.rst). Under fix deform remap v, the generic
-   code on both sides (it also shifts v).
+   with a row pointer per atom and field; this is the same data in one pass (about half the
+   instructions, doc/atom_style_spherocyl.rst). Under fix deform remap v, the generic code
+   on both sides (it also shifts v).
 ------------------------------------------------------------------------- */
 
 int AtomVecSpherocyl::pack_comm_vel(int n, int *list, double *buf, int pbc_flag, int *pbc)
