@@ -231,11 +231,12 @@ TEST(AtomStyle, CommPackMatchesGenericFields)
   const std::string f = temp_path("in.data");
   write_file(f, DATA);
   setup(l, f);
+  l.cmd("run 0 post no");    // AtomVec::init(): the deform flags the pack functions read
   LAMMPS_NS::Atom *atom = l.atom();
   auto *avec = LAMMPS_NS::AtomVecSpherocyl::of(atom);
   ASSERT_NE(avec, nullptr);
   const int nlocal = atom->nlocal, n = 3;
-  avec->grow(nlocal + 2 * n);
+  if (atom->nmax < nlocal + 2 * n) avec->grow(nlocal + 2 * n);    // room for 3 ghosts (never shrink)
   int list[n] = {l.index_of(3), l.index_of(1), l.index_of(2)};
   int pbc[6] = {1, 0, -1, 0, 0, 0};
   std::vector<double> ours(13 * n), generic(13 * n);
