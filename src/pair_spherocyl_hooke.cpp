@@ -290,6 +290,9 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
   });
 
   if (stats_flag) {
+    // the CPU sums every call; this drops the computes' passed steps (LAMMPS schedules
+    // them ahead, timeflag, and only matchstep() removes them)
+    contact_sums_wanted();
     stats_now = stats;
     stats_step = update->ntimestep;
     onsets_total += stats.onsets;

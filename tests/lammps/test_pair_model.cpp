@@ -3,7 +3,9 @@
 // trajectories bit for bit, compute contacts/spherocyl counts each collision once, and the
 // time step check warns and stops at the documented multiples of the collision time.
 #include "lammps_fixture.h"
+#include "compute.h"
 #include "force.h"
+#include "modify.h"
 #include "lammps.h"
 #include "pair.h"
 #include "test_pair_helpers.h"
@@ -207,6 +209,25 @@ TEST(PairModel, ContactsComputeCountsOneCollisionOnce)
   EXPECT_EQ(l.thermo("c_cc[1]"), 0.0);    // they separated
   EXPECT_EQ(l.thermo("c_cc[2]"), 1.0);
   EXPECT_EQ(l.thermo("c_cc[5]"), 1.0);    // 2 onsets / 2 rods
+}
+
+// LAMMPS schedules the contacts compute ahead (thermo, fix ave/time: addstep) and only
+// Compute::matchstep() drops the steps that passed: the pair style calls it in every force
+// call, so the schedule stays short however many steps are output
+TEST(PairModel, ContactsComputeScheduleStaysShort)
+{
+  Lammps l;
+  setup_rods(l,
+             {{1, 0.02, 0.04, 2600, {-0.0105, 0, 0}, {0, 0, 1}, {0.5, 0, 0}, {0, 0, 0}},
+              {1, 0.02, 0.04, 2600, {0.0105, 0, 0}, {0, 1, 0}, {-0.5, 0, 0}, {0, 0, 0}}},
+             "spherocyl/hooke", {"* * kn 2.8e6 en 0.9"});
+  l.cmds({"fix 1 all nve/fincham", "timestep 4e-6", "compute cc all contacts/spherocyl",
+          "thermo_style custom step c_cc[1]", "thermo 1",
+          "fix av all ave/time 3 1 3 c_cc[1] c_cc[3]", "run 600 post no"});
+  const auto *cc = l.lmp()->modify->get_compute_by_id("cc");
+  ASSERT_NE(cc, nullptr);
+  EXPECT_LE(cc->ntime, 3) << "scheduled steps kept after 600 steps of output";
+  EXPECT_EQ(l.thermo("c_cc[2]"), 1.0);    // one collision, counted
 }
 
 // t_c = pi sqrt(m_r / kn) sqrt(1 + ln^2 e / pi^2): a warning above t_c / 10, an error above
