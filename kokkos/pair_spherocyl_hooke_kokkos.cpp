@@ -168,36 +168,12 @@ void PairSpherocylHookeKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
   SpherocylPairSums psums;
   const int ev = (eflag_global || vflag_global) ? 1 : 0;
   if (neighflag == FULL) {
-    if (ev) launch<FULL, 0, 0, 1>(inum, psums);
-    else launch<FULL, 0, 0, 0>(inum, psums);
+    if (ev) launch<FULL, 0, STATS_NONE, 1>(inum, psums);
+    else launch<FULL, 0, STATS_NONE, 0>(inum, psums);
   } else if (neighflag == HALFTHREAD) {
-    if (sums) {
-      if (ev) launch<HALFTHREAD, 1, STATS_SUMS, 1>(inum, psums);
-      else launch<HALFTHREAD, 1, STATS_SUMS, 0>(inum, psums);
-    } else if (stats_flag) {
-      if (ev) launch<HALFTHREAD, 1, STATS_ONSETS, 1>(inum, psums);
-      else launch<HALFTHREAD, 1, STATS_ONSETS, 0>(inum, psums);
-    } else if (use_history) {
-      if (ev) launch<HALFTHREAD, 1, 0, 1>(inum, psums);
-      else launch<HALFTHREAD, 1, 0, 0>(inum, psums);
-    } else {
-      if (ev) launch<HALFTHREAD, 0, 0, 1>(inum, psums);
-      else launch<HALFTHREAD, 0, 0, 0>(inum, psums);
-    }
+    launch_half<HALFTHREAD>(inum, sums, ev, psums);
   } else {
-    if (sums) {
-      if (ev) launch<HALF, 1, STATS_SUMS, 1>(inum, psums);
-      else launch<HALF, 1, STATS_SUMS, 0>(inum, psums);
-    } else if (stats_flag) {
-      if (ev) launch<HALF, 1, STATS_ONSETS, 1>(inum, psums);
-      else launch<HALF, 1, STATS_ONSETS, 0>(inum, psums);
-    } else if (use_history) {
-      if (ev) launch<HALF, 1, 0, 1>(inum, psums);
-      else launch<HALF, 1, 0, 0>(inum, psums);
-    } else {
-      if (ev) launch<HALF, 0, 0, 1>(inum, psums);
-      else launch<HALF, 0, 0, 0>(inum, psums);
-    }
+    launch_half<HALF>(inum, sums, ev, psums);
   }
 
   if (use_history) {
@@ -244,6 +220,27 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::check_ext
    host, as LAMMPS's pair styles) or for the sums of the contact statistics only (into a
    device view); the kernel adds onsets to the device's running total: no host round trip
 ------------------------------------------------------------------------- */
+
+// a half list: the statistics' sums, the onsets only, the contact history alone, or none
+template <class DeviceType>
+template <int NEIGHFLAG>
+void PairSpherocylHookeKokkos<DeviceType>::launch_half(int inum, bool sums, int ev,
+                                                       SpherocylPairSums &psums)
+{
+  if (sums) {
+    if (ev) launch<NEIGHFLAG, 1, STATS_SUMS, 1>(inum, psums);
+    else launch<NEIGHFLAG, 1, STATS_SUMS, 0>(inum, psums);
+  } else if (stats_flag) {
+    if (ev) launch<NEIGHFLAG, 1, STATS_ONSETS, 1>(inum, psums);
+    else launch<NEIGHFLAG, 1, STATS_ONSETS, 0>(inum, psums);
+  } else if (use_history) {
+    if (ev) launch<NEIGHFLAG, 1, STATS_NONE, 1>(inum, psums);
+    else launch<NEIGHFLAG, 1, STATS_NONE, 0>(inum, psums);
+  } else {
+    if (ev) launch<NEIGHFLAG, 0, STATS_NONE, 1>(inum, psums);
+    else launch<NEIGHFLAG, 0, STATS_NONE, 0>(inum, psums);
+  }
+}
 
 template <class DeviceType>
 template <int NEIGHFLAG, int HISTORY, int STATS, int EVFLAG>

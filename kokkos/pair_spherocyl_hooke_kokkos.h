@@ -105,6 +105,7 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   double special_lj_kk[4];
   FixNeighHistoryKokkos<DeviceType> *fix_historyKK;
 
+  template <int NEIGHFLAG> void launch_half(int inum, bool sums, int ev, SpherocylPairSums &psums);
   template <int NEIGHFLAG, int HISTORY, int STATS, int EVFLAG>
   void launch(int inum, SpherocylPairSums &sums);
   template <class Tag, int STATS, int EVFLAG> void launch_tagged(int inum, SpherocylPairSums &sums);

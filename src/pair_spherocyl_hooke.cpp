@@ -140,8 +140,8 @@ SPHEROCYL_CLONES double max_abs_diff(const double *__restrict a, const double *_
 PairSpherocylHooke::PairSpherocylHooke(LAMMPS *lmp) :
     Pair(lmp), coeffs(nullptr), cut(nullptr), extent_type(nullptr), damping_mode(DAMP_REDUCED),
     limit_damping(0), parallel_angle(PARALLEL_ANGLE_DEFAULT), timestep_check(1), use_history(0),
-    dt(0.0), stats_flag(0), stats_peratom(0), stats_now{0.0, 0.0, 0.0}, stats_step(-1), onsets_total(0.0),
-    contact_count(nullptr), nmax_count(0), trim_mode(TRIM_AUTO),
+    dt(0.0), stats_flag(0), stats_peratom(0), stats_now{0.0, 0.0, 0.0}, stats_step(-1),
+    onsets_total(0.0), contact_count(nullptr), nmax_count(0), trim_mode(TRIM_AUTO),
     trim_skin(-1.0), trim_outer(-1.0), trim_s(0.0), trim_m(0.0), trimmed(false),
     refs_common(false), refs_outer(false), images_fixed(false), trim_hmax(0.0),
     trim_count{0.0, 0.0, 0.0, 0.0}, fix_dummy(nullptr),
@@ -1273,9 +1273,9 @@ double PairSpherocylHooke::memory_usage()
   // the trimmed list: per pair keep, outer, near, pair_ii; per outer pair two entries; per
   // rod the rest
   const double trimmed_list = bytes(pair_start) + bytes(near_count) + bytes(near) +
-      bytes(near_flat) + bytes(row_dirty) + bytes(dirty_rows) + bytes(keep) + bytes(outer) + bytes(pair_ii) +
-      bytes(outer_start) + bytes(outer_pair) + bytes(outer_other) + bytes(outer_row_start) +
-      bytes(outer_row_pair) + bytes(moved) +
-      bytes(trim_x) + bytes(trim_q) + bytes(outer_x) + bytes(outer_q) + bytes(image_of);
+      bytes(near_flat) + bytes(row_dirty) + bytes(dirty_rows) + bytes(keep) + bytes(outer) +
+      bytes(pair_ii) + bytes(outer_start) + bytes(outer_pair) + bytes(outer_other) +
+      bytes(outer_row_start) + bytes(outer_row_pair) + bytes(moved) + bytes(trim_x) +
+      bytes(trim_q) + bytes(outer_x) + bytes(outer_q) + bytes(image_of);
   return Pair::memory_usage() + (double) nmax_count * sizeof(double) + trimmed_list;
 }

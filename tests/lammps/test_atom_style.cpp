@@ -236,7 +236,7 @@ TEST(AtomStyle, CommPackMatchesGenericFields)
   auto *avec = LAMMPS_NS::AtomVecSpherocyl::of(atom);
   ASSERT_NE(avec, nullptr);
   const int nlocal = atom->nlocal, n = 3;
-  if (atom->nmax < nlocal + 2 * n) avec->grow(nlocal + 2 * n);    // room for 3 ghosts (never shrink)
+  if (atom->nmax < nlocal + 2 * n) avec->grow(nlocal + 2 * n);    // room for ghosts
   int list[n] = {l.index_of(3), l.index_of(1), l.index_of(2)};
   int pbc[6] = {1, 0, -1, 0, 0, 0};
   std::vector<double> ours(13 * n), generic(13 * n);

@@ -70,6 +70,17 @@ void expect_same_trajectories(Lammps &a, Lammps &b, size_t n)
   EXPECT_EQ(a.thermo("c_cc[2]"), b.thermo("c_cc[2]"));
 }
 
+// two crossed rods approaching head-on, with the contacts compute cc: one slow collision
+// (50 steps in contact)
+void setup_one_collision(Lammps &l)
+{
+  setup_rods(l,
+             {{1, 0.02, 0.04, 2600, {-0.0105, 0, 0}, {0, 0, 1}, {0.5, 0, 0}, {0, 0, 0}},
+              {1, 0.02, 0.04, 2600, {0.0105, 0, 0}, {0, 1, 0}, {-0.5, 0, 0}, {0, 0, 0}}},
+             "spherocyl/hooke", {"* * kn 2.8e6 en 0.9"});
+  l.cmds({"fix 1 all nve/fincham", "timestep 4e-6", "compute cc all contacts/spherocyl"});
+}
+
 }    // namespace
 
 TEST(PairModel, TrimmedListGivesTheFullListTrajectories)
@@ -193,12 +204,8 @@ TEST(PairModel, TrimmedListSeesARodThatSwingsBack)
 TEST(PairModel, ContactsComputeCountsOneCollisionOnce)
 {
   Lammps l;
-  setup_rods(l,
-             {{1, 0.02, 0.04, 2600, {-0.0105, 0, 0}, {0, 0, 1}, {0.5, 0, 0}, {0, 0, 0}},
-              {1, 0.02, 0.04, 2600, {0.0105, 0, 0}, {0, 1, 0}, {-0.5, 0, 0}, {0, 0, 0}}},
-             "spherocyl/hooke", {"* * kn 2.8e6 en 0.9"});
-  l.cmds({"fix 1 all nve/fincham", "timestep 4e-6", "compute cc all contacts/spherocyl",
-          "thermo_style custom step c_cc[1] c_cc[2] c_cc[3] c_cc[5]"});
+  setup_one_collision(l);
+  l.cmd("thermo_style custom step c_cc[1] c_cc[2] c_cc[3] c_cc[5]");
   double max_contacts = 0.0;
   for (int n = 0; n < 60; n++) {
     l.cmd("run 20 post no");
@@ -217,12 +224,8 @@ TEST(PairModel, ContactsComputeCountsOneCollisionOnce)
 TEST(PairModel, ContactsComputeScheduleStaysShort)
 {
   Lammps l;
-  setup_rods(l,
-             {{1, 0.02, 0.04, 2600, {-0.0105, 0, 0}, {0, 0, 1}, {0.5, 0, 0}, {0, 0, 0}},
-              {1, 0.02, 0.04, 2600, {0.0105, 0, 0}, {0, 1, 0}, {-0.5, 0, 0}, {0, 0, 0}}},
-             "spherocyl/hooke", {"* * kn 2.8e6 en 0.9"});
-  l.cmds({"fix 1 all nve/fincham", "timestep 4e-6", "compute cc all contacts/spherocyl",
-          "thermo_style custom step c_cc[1]", "thermo 1",
+  setup_one_collision(l);
+  l.cmds({"thermo_style custom step c_cc[1]", "thermo 1",
           "fix av all ave/time 3 1 3 c_cc[1] c_cc[3]", "run 600 post no"});
   const auto *cc = l.lmp()->modify->get_compute_by_id("cc");
   ASSERT_NE(cc, nullptr);
