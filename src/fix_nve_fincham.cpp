@@ -28,6 +28,7 @@
 #include "error.h"
 #include "force.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "output.h"
 #include "spherocyl_clones.h"
 #include "spherocyl_fincham.h"
@@ -63,9 +64,66 @@ Arrays arrays_of(Atom *atom, AtomVecSpherocyl *avec)
           avec->length};
 }
 
+// velocity Verlet half kick (v += dtf f / m) of atoms i0 <= i < i1, and the drift x += dt v
+// if DRIFT. The 3-vectors are used as they lie (x, y, z of one atom after another), with
+// dtf / m spread over the three components of each atom: no transposition from and to
+// atom-by-atom order, which would cost more than the arithmetic.
+template <bool DRIFT>
+SPHEROCYL_ALWAYS_INLINE inline void translate_range(double *__restrict x,
+                                                    double *__restrict v,
+                                                    const double *__restrict f,
+                                                    const double *__restrict rmass, int i0,
+                                                    int i1, double dt, double dtf)
+{
+  static constexpr int BLOCK = 64;
+  alignas(64) double dm[BLOCK], dtfm[3 * BLOCK];
+  for (int b0 = i0; b0 < i1; b0 += BLOCK) {
+    const int n = (i1 - b0 < BLOCK) ? i1 - b0 : BLOCK;
+    for (int j = 0; j < n; j++) dm[j] = dtf / rmass[b0 + j];
+    for (int j = 0; j < n; j++) {
+      dtfm[3 * j] = dm[j];
+      dtfm[3 * j + 1] = dm[j];
+      dtfm[3 * j + 2] = dm[j];
+    }
+    double *__restrict vb = v + 3 * b0;
+    const double *__restrict fb = f + 3 * b0;
+    for (int j = 0; j < 3 * n; j++) vb[j] += dtfm[j] * fb[j];
+    if (DRIFT) {
+      double *__restrict xb = x + 3 * b0;
+      for (int j = 0; j < 3 * n; j++) xb[j] += dt * vb[j];
+    }
+  }
+}
+
 // initial_integrate of atoms i0 <= i < i1: velocity Verlet half kick and drift, one Fincham
-// step and the half-step omega in space. A straight loop over flat arrays (restrict pointers
-// as arguments: GCC then vectorises the per-atom kernel across atoms).
+// step and the half-step omega in space. Straight loops over flat arrays (restrict pointers
+// as arguments: GCC then vectorises the per-atom kernel across atoms). SCALE: the torque is
+// multiplied by ftm2v (not in SI units, where ftm2v = 1 and the product is the torque itself).
+template <bool SCALE>
+SPHEROCYL_ALWAYS_INLINE inline void
+initial_body(double *__restrict x, double *__restrict v, double *__restrict quat,
+             double *__restrict omega, double *__restrict half, const double *__restrict f,
+             const double *__restrict torque, const double *__restrict rmass,
+             const double *__restrict radius, const double *__restrict length, int i0, int i1,
+             double dt, double dtf, double ftm2v)
+{
+  translate_range<true>(x, v, f, rmass, i0, i1, dt, dtf);
+  for (int i = i0; i < i1; i++) {
+    double q[4] = {quat[4 * i], quat[4 * i + 1], quat[4 * i + 2], quat[4 * i + 3]};
+    double w[3] = {half[4 * i], half[4 * i + 1], half[4 * i + 2]};
+    double ts[3] = {torque[3 * i], torque[3 * i + 1], torque[3 * i + 2]};
+    if (SCALE)
+      for (int k = 0; k < 3; k++) ts[k] *= ftm2v;
+    double om[3];
+    fincham_rotate(q, w, ts, rotor_inertia(rmass[i], radius[i], length[i]), dt, om);
+    for (int k = 0; k < 4; k++) quat[4 * i + k] = q[k];
+    for (int k = 0; k < 3; k++) {
+      half[4 * i + k] = w[k];
+      omega[3 * i + k] = om[k];
+    }
+  }
+}
+
 SPHEROCYL_CLONES void initial_range(double *__restrict x, double *__restrict v,
                                     double *__restrict quat, double *__restrict omega,
                                     double *__restrict half, const double *__restrict f,
@@ -75,24 +133,12 @@ SPHEROCYL_CLONES void initial_range(double *__restrict x, double *__restrict v,
                                     const double *__restrict length, int i0, int i1, double dt,
                                     double dtf, double ftm2v)
 {
-  for (int i = i0; i < i1; i++) {
-    const double dtfm = dtf / rmass[i];
-    for (int k = 0; k < 3; k++) {
-      v[3 * i + k] += dtfm * f[3 * i + k];
-      x[3 * i + k] += dt * v[3 * i + k];
-    }
-    double q[4] = {quat[4 * i], quat[4 * i + 1], quat[4 * i + 2], quat[4 * i + 3]};
-    double w[3] = {half[4 * i], half[4 * i + 1], half[4 * i + 2]};
-    const double ts[3] = {torque[3 * i] * ftm2v, torque[3 * i + 1] * ftm2v,
-                          torque[3 * i + 2] * ftm2v};
-    double om[3];
-    fincham_rotate(q, w, ts, rotor_inertia(rmass[i], radius[i], length[i]), dt, om);
-    for (int k = 0; k < 4; k++) quat[4 * i + k] = q[k];
-    for (int k = 0; k < 3; k++) {
-      half[4 * i + k] = w[k];
-      omega[3 * i + k] = om[k];
-    }
-  }
+  if (ftm2v == 1.0)
+    initial_body<false>(x, v, quat, omega, half, f, torque, rmass, radius, length, i0, i1, dt,
+                        dtf, ftm2v);
+  else
+    initial_body<true>(x, v, quat, omega, half, f, torque, rmass, radius, length, i0, i1, dt,
+                       dtf, ftm2v);
 }
 
 // final_integrate of atoms i0 <= i < i1: velocity half kick, the full-step w and omega
@@ -105,9 +151,8 @@ SPHEROCYL_CLONES void final_range(double *__restrict v, double *__restrict omega
                                   const double *__restrict length, int i0, int i1, double dt,
                                   double dtf, double ftm2v)
 {
+  translate_range<false>(nullptr, v, f, rmass, i0, i1, 0.0, dtf);
   for (int i = i0; i < i1; i++) {
-    const double dtfm = dtf / rmass[i];
-    for (int k = 0; k < 3; k++) v[3 * i + k] += dtfm * f[3 * i + k];
     const double q[4] = {quat[4 * i], quat[4 * i + 1], quat[4 * i + 2], quat[4 * i + 3]};
     const double w[3] = {half[4 * i], half[4 * i + 1], half[4 * i + 2]};
     const double ts[3] = {torque[3 * i] * ftm2v, torque[3 * i + 1] * ftm2v,
@@ -126,10 +171,7 @@ SPHEROCYL_CLONES void final_range(double *__restrict v, double *__restrict omega
 SPHEROCYL_CLONES void kick_range(double *__restrict v, const double *__restrict f,
                                  const double *__restrict rmass, int i0, int i1, double dtf)
 {
-  for (int i = i0; i < i1; i++) {
-    const double dtfm = dtf / rmass[i];
-    for (int k = 0; k < 3; k++) v[3 * i + k] += dtfm * f[3 * i + k];
-  }
+  translate_range<false>(nullptr, v, f, rmass, i0, i1, 0.0, dtf);
 }
 
 // number of atoms i0 <= i < i1 whose leap-frog state is not of timestep dt
@@ -162,7 +204,7 @@ template <class Fn> void for_each_run(int nlocal, const int *mask, int groupbit,
 /* ---------------------------------------------------------------------- */
 
 FixNVEFincham::FixNVEFincham(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), avec(nullptr)
+    Fix(lmp, narg, arg), avec(nullptr), check_starts(true), started_dt(0.0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix nve/fincham command: it takes no arguments");
   check_atom_style();
@@ -220,6 +262,7 @@ void FixNVEFincham::setup(int /*vflag*/)
   double **half = avec->fincham_half, **full = avec->fincham_full;
   const int *mask = atom->mask;
   const int nlocal = local_count();
+  check_starts = true;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit) || half[i][HALF_DT] == 0.0) continue;
     double w[3];
@@ -256,6 +299,18 @@ void FixNVEFincham::start_leapfrog(int nlocal)
   }
 }
 
+/* ----------------------------------------------------------------------
+   whether an atom can be without a started leap-frog at this step: after setup(), after a
+   timestep change (fix dt/reset), and after a neighbor list build, the only time atoms
+   arrive (fix pour, fix deposit and every other fix that creates atoms trigger one; atoms
+   that migrate bring their state). On the other steps the look at every atom is skipped.
+------------------------------------------------------------------------- */
+
+bool FixNVEFincham::starts_possible() const
+{
+  return check_starts || neighbor->ago == 0 || update->dt != started_dt;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixNVEFincham::initial_integrate(int /*vflag*/)
@@ -264,7 +319,11 @@ void FixNVEFincham::initial_integrate(int /*vflag*/)
   if (nlocal == 0) return;
   const Arrays a = arrays_of(atom, avec);
   const double dt = update->dt, dtf = 0.5 * dt * force->ftm2v, ftm2v = force->ftm2v;
-  if (count_unstarted(a.half, 0, nlocal, dt) > 0) start_leapfrog(nlocal);
+  if (starts_possible()) {
+    if (count_unstarted(a.half, 0, nlocal, dt) > 0) start_leapfrog(nlocal);
+    check_starts = false;
+    started_dt = dt;
+  }
 
   for_each_run(nlocal, atom->mask, groupbit, [&](int i0, int i1) {
                  initial_range(a.x, a.v, a.quat, a.omega, a.half, a.f, a.torque, a.rmass,

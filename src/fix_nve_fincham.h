@@ -29,11 +29,14 @@ class FixNVEFincham : public Fix {
 
  protected:
   class AtomVecSpherocyl *avec;
+  bool check_starts;      // setup() ran: look for atoms without a started leap-frog
+  double started_dt;      // the timestep of the last such look
 
   void check_atom_style();
   int local_count() const;
   bool full_step_seen() const;
   void start_leapfrog(int nlocal);
+  bool starts_possible() const;
 };
 
 }    // namespace LAMMPS_NS

@@ -98,33 +98,33 @@ SPHEROCYL_CLONES bool mark_moved(const double *__restrict x, const double *__res
   return any != 0;
 }
 
-// the largest |a[k] - b[k]| over n values; eight lanes at a time where the compiler has
-// vector types (its max-reduction is not vectorised without -ffast-math); |d| by clearing
-// the sign bit
+// the largest |a[k] - b[k]| over n values; 4 x 8 lanes at a time where the compiler has
+// vector types (its max-reduction is not vectorised without -ffast-math; four accumulators
+// keep the loads in flight), |d| by clearing the sign bit
 SPHEROCYL_CLONES double max_abs_diff(const double *__restrict a, const double *__restrict b,
                                      int n)
 {
   double r = 0.0;
   int k = 0;
 #if defined(__GNUC__)
-  typedef double lanes __attribute__((vector_size(4 * sizeof(double))));
-  typedef long long bits __attribute__((vector_size(4 * sizeof(double))));
-  const bits magnitude = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL,
-                          0x7fffffffffffffffLL};
-  lanes m0 = {0.0, 0.0, 0.0, 0.0}, m1 = m0;
-  for (; k + 8 <= n; k += 8) {
-    lanes a0, a1, b0, b1;
-    std::memcpy(&a0, a + k, sizeof(lanes));
-    std::memcpy(&a1, a + k + 4, sizeof(lanes));
-    std::memcpy(&b0, b + k, sizeof(lanes));
-    std::memcpy(&b1, b + k + 4, sizeof(lanes));
-    const lanes d0 = (lanes) ((bits) (a0 - b0) & magnitude);
-    const lanes d1 = (lanes) ((bits) (a1 - b1) & magnitude);
-    m0 = m0 > d0 ? m0 : d0;
-    m1 = m1 > d1 ? m1 : d1;
-  }
-  m0 = m0 > m1 ? m0 : m1;
-  for (int l = 0; l < 4; l++) r = r > m0[l] ? r : m0[l];
+  static constexpr int LANES = 8, ACC = 4;
+  typedef double lanes __attribute__((vector_size(LANES * sizeof(double))));
+  typedef long long bits __attribute__((vector_size(LANES * sizeof(double))));
+  bits magnitude;
+  for (int l = 0; l < LANES; l++) magnitude[l] = 0x7fffffffffffffffLL;
+  lanes m[ACC];
+  for (int u = 0; u < ACC; u++)
+    for (int l = 0; l < LANES; l++) m[u][l] = 0.0;
+  for (; k + LANES * ACC <= n; k += LANES * ACC)
+    for (int u = 0; u < ACC; u++) {
+      lanes x, y;
+      std::memcpy(&x, a + k + LANES * u, sizeof(lanes));
+      std::memcpy(&y, b + k + LANES * u, sizeof(lanes));
+      const lanes d = (lanes) ((bits) (x - y) & magnitude);
+      m[u] = m[u] > d ? m[u] : d;
+    }
+  for (int u = 1; u < ACC; u++) m[0] = m[0] > m[u] ? m[0] : m[u];
+  for (int l = 0; l < LANES; l++) r = r > m[0][l] ? r : m[0][l];
 #endif
   for (; k < n; k++) {
     const double d = std::fabs(a[k] - b[k]);

@@ -28,13 +28,31 @@
 
 namespace SpherocylKernel {
 
-// dq/dt = 1/2 Q(q) w (Eq. 7): the Hamilton product q * (0, w) / 2, w in the body frame.
+// S = Q(q) w = 2 dq/dt (Eq. 7): the Hamilton product q * (0, w), w in the body frame
+SPHEROCYL_INLINE void quat_rate2(const double q[4], const double w[3], double s[4])
+{
+  s[0] = -q[1] * w[0] - q[2] * w[1] - q[3] * w[2];
+  s[1] = q[0] * w[0] - q[3] * w[1] + q[2] * w[2];
+  s[2] = q[3] * w[0] + q[0] * w[1] - q[1] * w[2];
+  s[3] = -q[2] * w[0] + q[1] * w[1] + q[0] * w[2];
+}
+
+// dq/dt = 1/2 Q(q) w (Eq. 7)
 SPHEROCYL_INLINE void quat_derivative(const double q[4], const double w[3], double qdot[4])
 {
-  qdot[0] = 0.5 * (-q[1] * w[0] - q[2] * w[1] - q[3] * w[2]);
-  qdot[1] = 0.5 * (q[0] * w[0] - q[3] * w[1] + q[2] * w[2]);
-  qdot[2] = 0.5 * (q[3] * w[0] + q[0] * w[1] - q[1] * w[2]);
-  qdot[3] = 0.5 * (-q[2] * w[0] + q[1] * w[1] + q[0] * w[2]);
+  quat_rate2(q, w, qdot);
+  for (int k = 0; k < 4; k++) qdot[k] *= 0.5;
+}
+
+// q_out = q_from + h dq/dt(q, w) = q_from + (h/2) Q(q) w. The factor 1/2 goes into h/2, which
+// is exact: the same bits as h * (0.5 * S) with two multiplications fewer per component.
+SPHEROCYL_INLINE void quat_advance(const double q_from[4], const double q[4], const double w[3],
+                                   double h, double q_out[4])
+{
+  double s[4];
+  quat_rate2(q, w, s);
+  const double hh = 0.5 * h;
+  for (int k = 0; k < 4; k++) q_out[k] = q_from[k] + hh * s[k];
 }
 
 // w_out = w + c dw/dt, dw/dt the Euler right-hand side with the gyroscopic term at wg.
@@ -64,13 +82,11 @@ template <bool GYRO_AT_FULL>
 SPHEROCYL_INLINE void fincham_step_variant(double q[4], double w[3], const double tb[3],
                                            const RotorInertia &I, double dt)
 {
-  double wt[3], qdot[4], qmid[4];
+  double wt[3], qmid[4];
   euler_kick(w, w, tb, I, 0.5 * dt, wt);                       // Eqs. 10-12: w(t)
-  quat_derivative(q, wt, qdot);                                // Eq. 7 at t
-  for (int k = 0; k < 4; k++) qmid[k] = q[k] + 0.5 * dt * qdot[k];    // Eq. 9
+  quat_advance(q, q, wt, 0.5 * dt, qmid);                      // Eqs. 7, 9 at t
   euler_kick(w, GYRO_AT_FULL ? wt : w, tb, I, dt, w);          // Eqs. 13-15: w(t + dt/2)
-  quat_derivative(qmid, w, qdot);                              // Eq. 7 at t + dt/2
-  for (int k = 0; k < 4; k++) q[k] += dt * qdot[k];            // Eq. 8
+  quat_advance(q, qmid, w, dt, q);                             // Eqs. 7, 8 at t + dt/2
   quat_normalize(q);
 }
 

@@ -64,11 +64,13 @@ struct RotorInertia {
 // d = 1 / (m P Q); P - Q = l (l^2 r^2 / 12 + l r^3 / 3 + r^4 / 4) vanishes exactly at l = 0.
 SPHEROCYL_INLINE RotorInertia rotor_inertia(double m, double r, double l)
 {
+  // reciprocal constants: a division by 12 or 3 costs as much as the rest of the function
+  constexpr double C12 = 1.0 / 12.0, C3 = 1.0 / 3.0, C815 = 8.0 / 15.0, C43 = 4.0 / 3.0;
   const double r2 = r * r, r3 = r2 * r, r4 = r3 * r;
-  const double pmq = l * (l * l * r2 / 12.0 + l * r3 / 3.0 + 0.25 * r4);
-  const double q = r4 * (0.5 * l + 8.0 / 15.0 * r);
+  const double pmq = l * (l * l * r2 * C12 + l * r3 * C3 + 0.25 * r4);
+  const double q = r4 * (0.5 * l + C815 * r);
   const double p = pmq + q;
-  const double c = r2 * (l + 4.0 / 3.0 * r);
+  const double c = r2 * (l + C43 * r);
   const double d = 1.0 / (m * p * q);
   RotorInertia ri;
   ri.inv_perp = c * q * d;

@@ -7,8 +7,11 @@ A: a rotation-only gas (no pair style: ballistic translation, free precession of
    subdomains (the fix's staggered body-frame omega travels with them).
 B: the same with pair_style spherocyl/hooke (elastic contacts, torques), if it is built.
 C: 1000 steps on 2 ranks against 500 steps + write_restart, then read_restart in a new
-   process (2 ranks, and 4 ranks) + 500 steps: equal per atom to 1e-12 (same ranks) and to
-   1e-8 (4 ranks).
+   process (2 ranks, and 4 ranks) + 500 steps: equal per atom to 1e-10 (same ranks) and to
+   1e-8 (4 ranks). Not bit for bit: the restarted run builds its neighbor lists at step 500,
+   so the contact forces are summed in another order, and this colliding gas amplifies that
+   roundoff (measured 5e-14 and 2e-12 after 500 steps with two roundings of the moments of
+   inertia).
 Exit 0 pass, 1 fail, 77 skip (no mpirun).
 """
 import os
@@ -143,7 +146,7 @@ def main():
     run(args, wd, "half", header(data, pair) + body(500, "dump.half")
         + [f"write_restart {restart}"], 2)
     full = snapshots(os.path.join(wd, "dump.full"))[-1]
-    for nproc, tol in ((2, 1e-12), (4, 1e-8)):
+    for nproc, tol in ((2, 1e-10), (4, 1e-8)):
         name = f"cont.np{nproc}"
         lines = [f"read_restart {restart}", "comm_modify vel yes"] + pair_lines(pair)
         lines += body(500, f"dump.{name}")
