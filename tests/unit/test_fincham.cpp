@@ -299,3 +299,16 @@ TEST(FinchamSphere, FreeSphereKeepsOmega)
   quat_rotate(q, wh, ws2);
   for (int k = 0; k < 3; k++) EXPECT_NEAR(ws2[k], ws[k], 1e-12);
 }
+
+// quat_advance folds the 1/2 of dq/dt into the step length: the same bits as h * dq/dt
+TEST(FinchamKernel, QuatAdvanceIsStepTimesDerivativeBitForBit)
+{
+  const double q[4] = {0.8, 0.3, -0.4, 0.33}, from[4] = {0.1, -0.7, 0.2, 0.5};
+  const double w[3] = {0.7, -1.1, 0.4};
+  for (const double h : {4.487442e-06, 0.01, 1.0 / 3.0, 1e-300}) {
+    double qd[4], out[4];
+    quat_derivative(q, w, qd);
+    quat_advance(from, q, w, h, out);
+    for (int k = 0; k < 4; k++) EXPECT_EQ(out[k], from[k] + h * qd[k]) << "h " << h;
+  }
+}
