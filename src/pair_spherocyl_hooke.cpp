@@ -98,33 +98,38 @@ SPHEROCYL_CLONES bool mark_moved(const double *__restrict x, const double *__res
   return any != 0;
 }
 
-// the largest |a[k] - b[k]| over n values; 4 x 8 lanes at a time where the compiler has
+// the largest |a[k] - b[k]| over n values; 4 x 4 lanes at a time where the compiler has
 // vector types (its max-reduction is not vectorised without -ffast-math; four accumulators
-// keep the loads in flight), |d| by clearing the sign bit
+// keep the loads in flight; 4-lane vectors, which the AVX2 clone keeps in registers, where
+// 8-lane ones are split through memory), |d| by clearing the sign bit
 SPHEROCYL_CLONES double max_abs_diff(const double *__restrict a, const double *__restrict b,
                                      int n)
 {
   double r = 0.0;
   int k = 0;
 #if defined(__GNUC__)
-  static constexpr int LANES = 8, ACC = 4;
-  typedef double lanes __attribute__((vector_size(LANES * sizeof(double))));
-  typedef long long bits __attribute__((vector_size(LANES * sizeof(double))));
-  bits magnitude;
-  for (int l = 0; l < LANES; l++) magnitude[l] = 0x7fffffffffffffffLL;
-  lanes m[ACC];
-  for (int u = 0; u < ACC; u++)
-    for (int l = 0; l < LANES; l++) m[u][l] = 0.0;
-  for (; k + LANES * ACC <= n; k += LANES * ACC)
-    for (int u = 0; u < ACC; u++) {
-      lanes x, y;
-      std::memcpy(&x, a + k + LANES * u, sizeof(lanes));
-      std::memcpy(&y, b + k + LANES * u, sizeof(lanes));
-      const lanes d = (lanes) ((bits) (x - y) & magnitude);
-      m[u] = m[u] > d ? m[u] : d;
-    }
-  for (int u = 1; u < ACC; u++) m[0] = m[0] > m[u] ? m[0] : m[u];
-  for (int l = 0; l < LANES; l++) r = r > m[0][l] ? r : m[0][l];
+  typedef double lanes __attribute__((vector_size(4 * sizeof(double))));
+  typedef long long bits __attribute__((vector_size(4 * sizeof(double))));
+  static constexpr long long MAG = 0x7fffffffffffffffLL;
+  const bits magnitude = {MAG, MAG, MAG, MAG};
+  lanes m0 = {0.0, 0.0, 0.0, 0.0}, m1 = m0, m2 = m0, m3 = m0;
+  auto max_with = [&](lanes &m, int at) {
+    lanes x, y;
+    std::memcpy(&x, a + at, sizeof(lanes));
+    std::memcpy(&y, b + at, sizeof(lanes));
+    const lanes d = (lanes) ((bits) (x - y) & magnitude);
+    m = m > d ? m : d;
+  };
+  for (; k + 16 <= n; k += 16) {
+    max_with(m0, k);
+    max_with(m1, k + 4);
+    max_with(m2, k + 8);
+    max_with(m3, k + 12);
+  }
+  m0 = m0 > m1 ? m0 : m1;
+  m2 = m2 > m3 ? m2 : m3;
+  m0 = m0 > m2 ? m0 : m2;
+  for (int l = 0; l < 4; l++) r = r > m0[l] ? r : m0[l];
 #endif
   for (; k < n; k++) {
     const double d = std::fabs(a[k] - b[k]);
