@@ -198,6 +198,16 @@ TEST(FixSpherocylShape, PouredRodsSettleWithFincham)
     GTEST_SKIP() << "NaN within 100 steps of the first fix pour insertion with fix nve/fincham "
                     "(atoms inserted during a run reach final_integrate before any "
                     "initial_integrate); waits on the integrator fix";
+  // every rod of the first insertion started its leap-frog at the step after it (the fix
+  // looks for atoms without state only after setup, a neighbor list build, which fix pour
+  // triggers, or a timestep change)
+  int started = 0;
+  for (int i = 0; i < l.atom()->nlocal; i++)
+    if (l.atom()->type[i] == 1) {
+      EXPECT_EQ(l.fincham_half()[i][3], 2e-5) << "tag " << l.atom()->tag[i];
+      started++;
+    }
+  EXPECT_GT(started, 1);
   l.cmd("run 44900 pre no");
   ASSERT_TRUE(all_finite(l));
   EXPECT_EQ(l.thermo("f_shape"), 60.0);
