@@ -233,6 +233,22 @@ TEST(PairModel, ContactsComputeScheduleStaysShort)
   EXPECT_EQ(l.thermo("c_cc[2]"), 1.0);    // one collision, counted
 }
 
+// a compute invoked where the pair style's sums are not of this step (here by fix move's
+// variable, evaluated in initial_integrate, before the step's force call) is an error that
+// names the compute and the two steps, never the sums of another step
+TEST(PairModel, ContactsComputeOffItsStepIsAnError)
+{
+  Lammps l;
+  setup_one_collision(l);
+  l.cmds({"group one id 1", "variable vz equal 1e-6*c_cc[1]"});
+  l.cmd("fix mv one move variable NULL NULL NULL NULL NULL v_vz");
+  const std::string err = l.error_of("run 5 post no");
+  EXPECT_NE(err.find("Compute contacts/spherocyl cc invoked on step 1, but the pair style "
+                     "summed the contacts last on step 0"),
+            std::string::npos)
+      << err;
+}
+
 // t_c = pi sqrt(m_r / kn) sqrt(1 + ln^2 e / pi^2): a warning above t_c / 10, an error above
 // t_c / 2 that timestep_check no turns into the warning
 TEST(PairModel, TimestepCheck)
