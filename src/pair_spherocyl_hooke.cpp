@@ -340,17 +340,19 @@ template <class Fn> void PairSpherocylHooke::for_each_pair(Fn fn)
   }
 }
 
-// the margin of a new trimmed list: trim_skin, or by default the neighbor skin but at most
-// half the smallest cap radius (instructions per rod-step at packing 0.1, neighbor skin
-// 9 mm: a margin of r instead of 2r saves 18 % at xi = 20, r / 2 instead of r 17 % at
-// xi = 3 and 4 % at xi = 20; pairs kept but not in contact cost more than extra re-checks)
+// the margin of a new trimmed list: trim_skin, or by default half the neighbor skin or half
+// the smallest cap radius, whichever is smaller (pairs kept but not in contact cost more than
+// extra re-checks: instructions per rod-step at packing 0.1, neighbor skin 9 mm, a margin of
+// r instead of 2r saves 18 % at xi = 20, r / 2 instead of r 17 % at xi = 3 and 4 % at
+// xi = 20; Pair time in the dilute benchmark gas, neighbor skin 3 mm, half the skin instead
+// of the whole: -23 % at xi = 2, -18 % at xi = 3, -13 % at xi = 4)
 double PairSpherocylHooke::trim_margin() const
 {
   if (trim_skin >= 0.0) return trim_skin;
   const double *radius = atom->radius;
   double rmin = std::numeric_limits<double>::max();
   for (int a = 0; a < atom->nlocal + atom->nghost; a++) rmin = MIN(rmin, radius[a]);
-  return MIN(neighbor->skin, 0.5 * rmin);
+  return 0.5 * MIN(neighbor->skin, rmin);
 }
 
 // the outer margin: trim_outer, or by default twice the neighbor skin plus s: a rod's outer
