@@ -88,7 +88,7 @@ SPHEROCYL_ALWAYS_INLINE inline void translate_range(double *__restrict x,
     double *__restrict vb = v + 3 * b0;
     const double *__restrict fb = f + 3 * b0;
     for (int j = 0; j < 3 * n; j++) vb[j] += dtfm[j] * fb[j];
-    if (DRIFT) {
+    if constexpr (DRIFT) {
       double *__restrict xb = x + 3 * b0;
       for (int j = 0; j < 3 * n; j++) xb[j] += dt * vb[j];
     }
@@ -112,7 +112,7 @@ initial_body(double *__restrict x, double *__restrict v, double *__restrict quat
     double q[4] = {quat[4 * i], quat[4 * i + 1], quat[4 * i + 2], quat[4 * i + 3]};
     double w[3] = {half[4 * i], half[4 * i + 1], half[4 * i + 2]};
     double ts[3] = {torque[3 * i], torque[3 * i + 1], torque[3 * i + 2]};
-    if (SCALE)
+    if constexpr (SCALE)
       for (int k = 0; k < 3; k++) ts[k] *= ftm2v;
     double om[3];
     fincham_rotate(q, w, ts, rotor_inertia(rmass[i], radius[i], length[i]), dt, om);
