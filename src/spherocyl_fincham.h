@@ -37,7 +37,8 @@ SPHEROCYL_INLINE void quat_rate2(const double q[4], const double w[3], double s[
   s[3] = -q[2] * w[0] + q[1] * w[1] + q[0] * w[2];
 }
 
-// dq/dt = 1/2 Q(q) w (Eq. 7)
+// dq/dt = 1/2 Q(q) w (Eq. 7); the step itself uses quat_advance, which the tests check
+// against this
 SPHEROCYL_INLINE void quat_derivative(const double q[4], const double w[3], double qdot[4])
 {
   quat_rate2(q, w, qdot);
@@ -45,7 +46,7 @@ SPHEROCYL_INLINE void quat_derivative(const double q[4], const double w[3], doub
 }
 
 // q_out = q_from + h dq/dt(q, w) = q_from + (h/2) Q(q) w. The factor 1/2 goes into h/2, which
-// is exact: the same bits as h * (0.5 * S) with two multiplications fewer per component.
+// is exact: the same bits as h * (0.5 * S), one multiplication fewer per component.
 SPHEROCYL_INLINE void quat_advance(const double q_from[4], const double q[4], const double w[3],
                                    double h, double q_out[4])
 {
