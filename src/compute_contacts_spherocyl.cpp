@@ -83,7 +83,7 @@ void ComputeContactsSpherocyl::init()
 
 double ComputeContactsSpherocyl::global_onsets()
 {
-  const double mine = pair->contact_stats().onsets;
+  double mine = pair->contact_stats().onsets;   // not const: the MPI stubs take void *
   double all = 0.0;
   MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
@@ -109,7 +109,7 @@ void ComputeContactsSpherocyl::compute_vector()
   invoked_vector = update->ntimestep;
   check_current();
   const auto s = pair->contact_stats();
-  const double mine[3] = {s.contacts, s.onsets, s.overlap};
+  double mine[3] = {s.contacts, s.onsets, s.overlap};
   double all[3];
   MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
   const double natoms = static_cast<double>(group->count(igroup));

@@ -198,8 +198,8 @@ void ComputeSpherocylModes::bin_group(const double vcm[3], double sums[2])
 void ComputeSpherocylModes::modes_from_grid(double mtot, double sum_m2, const double local[2])
 {
 #ifdef SPHEROCYL_FFTW3
-  double m2v2_ke[2];
-  MPI_Allreduce(local, m2v2_ke, 2, MPI_DOUBLE, MPI_SUM, world);
+  double mine[2] = {local[0], local[1]}, m2v2_ke[2];    // the MPI stubs take void *
+  MPI_Allreduce(mine, m2v2_ke, 2, MPI_DOUBLE, MPI_SUM, world);
   const double sum_m2v2 = m2v2_ke[0];
   const double ke = m2v2_ke[1];    // for the flow fraction
   MPI_Allreduce(grid, gridall, NFIELD * ncell, MPI_DOUBLE, MPI_SUM, world);

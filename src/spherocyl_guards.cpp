@@ -22,6 +22,9 @@ using namespace LAMMPS_NS;
 
 namespace {
 
+// LAMMPS has at most 32 groups, one bit of the atom mask each (MAX_GROUP in group.cpp)
+static constexpr int NGROUP_BITS = 32;
+
 // GROUP: the style acts on the atoms of its group; SYSTEM: on pairs of any atoms
 enum Scope { GROUP, SYSTEM };
 
@@ -127,8 +130,16 @@ void SpherocylGuards::check(LAMMPS *lmp, AtomVecSpherocyl *avec)
   int rodmask_local = 0;
   for (int i = 0; i < nlocal; i++)
     if (length[i] > 0.0) rodmask_local |= mask[i];
-  int rodmask = 0;
-  MPI_Allreduce(&rodmask_local, &rodmask, 1, MPI_INT, MPI_BOR, world);
+  // OR over the ranks, one group bit at a time (the MPI stubs of a serial build have no
+  // MPI_BOR)
+  int bits_local[NGROUP_BITS], bits[NGROUP_BITS];
+  for (int b = 0; b < NGROUP_BITS; b++)
+    bits_local[b] = (static_cast<unsigned>(rodmask_local) >> b) & 1U;
+  MPI_Allreduce(bits_local, bits, NGROUP_BITS, MPI_INT, MPI_MAX, world);
+  unsigned rodbits = 0;
+  for (int b = 0; b < NGROUP_BITS; b++)
+    if (bits[b]) rodbits |= 1U << b;
+  int rodmask = static_cast<int>(rodbits);
 
   // groups that can receive a rod during the run: fix spherocyl/shape gives a rod shape to
   // atoms that fix pour / fix deposit insert into group all and their own group
@@ -192,7 +203,7 @@ void SpherocylGuards::check(LAMMPS *lmp, AtomVecSpherocyl *avec)
     int me = 0, nprocs = 1, owner = 0;
     MPI_Comm_rank(world, &me);
     MPI_Comm_size(world, &nprocs);
-    const int mine = bad_local == bad ? me : nprocs;
+    int mine = bad_local == bad ? me : nprocs;    // not const: the MPI stubs take void *
     MPI_Allreduce(&mine, &owner, 1, MPI_INT, MPI_MIN, world);
     double info[4];
     if (me != owner)

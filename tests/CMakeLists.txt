@@ -1,4 +1,4 @@
-# SPHEROCYL tests. Labels: unit, physics, mpi, restart, input, kokkos.
+# SPHEROCYL tests. Labels: unit, physics, mpi, restart, input, build, kokkos.
 find_package(GTest REQUIRED)
 find_package(Python3 COMPONENTS Interpreter)
 set(SPHEROCYL_PYTHON /usr/bin/python3 CACHE FILEPATH
@@ -70,6 +70,27 @@ if(NOT PKG_KOKKOS)
                    -D CMAKE_DISABLE_FIND_PACKAGE_Kokkos=ON)
   set_tests_properties(input.configure_kokkos_missing PROPERTIES LABELS input
     PASS_REGULAR_EXPRESSION "PKG_KOKKOS=on, but .* no installed.*Pass -D[ \n]+Kokkos_ROOT=")
+endif()
+
+# The package must build without MPI too (-D SPHEROCYL_SERIAL=on links LAMMPS's MPI stubs,
+# whose functions take void * where MPI takes const void *, and which lack some operations,
+# e.g. MPI_BOR): in an MPI build each source is compiled against the stubs, syntax only.
+if(BUILD_MPI AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(_stub_flags -std=c++${CMAKE_CXX_STANDARD} -fsyntax-only -DLAMMPS_SMALLBIG
+      -I${LAMMPS_SOURCE_DIR}/src/STUBS -I${LAMMPS_SOURCE_DIR}/src
+      -I${LAMMPS_SOURCE_DIR}/src/GRANULAR -I${LAMMPS_STYLES_DIR} -I${SPHEROCYL_DIR}/src)
+  if(SPHEROCYL_FFTW3_FOUND)
+    list(APPEND _stub_flags -DSPHEROCYL_FFTW3)
+    foreach(_dir ${SPHEROCYL_FFTW3_INCLUDE_DIRS} ${SPHEROCYL_FFTW3_INCLUDE})
+      list(APPEND _stub_flags -I${_dir})
+    endforeach()
+  endif()
+  file(GLOB _pkg_sources CONFIGURE_DEPENDS ${SPHEROCYL_DIR}/src/[^.]*.cpp)
+  foreach(_src ${_pkg_sources})
+    get_filename_component(_name ${_src} NAME_WE)
+    add_test(NAME build.mpi_stubs.${_name} COMMAND ${CMAKE_CXX_COMPILER} ${_stub_flags} ${_src})
+    set_tests_properties(build.mpi_stubs.${_name} PROPERTIES LABELS build)
+  endforeach()
 endif()
 
 # Kokkos tests: run with PKG_KOKKOS=on; otherwise skipped with the reason, or failed when
