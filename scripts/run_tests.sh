@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Build everything and run all SPHEROCYL tests (ctest; labels unit, physics, mpi, restart,
-# input, kokkos), in two stages:
+# input, build, kokkos), in two stages:
 #   1. on this machine (Debian 12): LAMMPS 4Feb2025 + GRANULAR, BODY, ASPHERE + SPHEROCYL in
 #      build/; the kokkos tests report themselves skipped (no Kokkos here)
 #   2. in a Debian sid root: LAMMPS 4Jul2026 + KOKKOS (Debian's Kokkos 5.2.2, OpenMP) +
