@@ -3,13 +3,18 @@
 ------------------------------------------------------------------------- */
 
 // The step of src/fix_nve_fincham.cpp (see there), one thread per atom:
-//  initial_integrate: v += dt/2 f/m; x += dt v; Fincham step with M(t) -> w_b(t + dt/2),
-//    q(t + dt); omega = R(q) w_b(t + dt/2).
-//  final_integrate: v += dt/2 f/m; w_b(t + dt) from Eqs. 10-12 with M(t + dt); omega = R w_b.
+//  initial_integrate: v += dt/2 f/m; x += dt v; Fincham step with M(t) from the half-step
+//    omega -> q(t + dt), omega = R(q) w_b(t + dt/2).
+//  final_integrate: v += dt/2 f/m; the half-step omega saved in fincham_half; w_b(t + dt)
+//    from Eqs. 10-12 with M(t + dt); omega = R w_b. The next initial_integrate takes the
+//    half-step omega back.
 //  fused_integrate (VerletKokkos, steps without output): final_integrate of this step and
 //    initial_integrate of the next in one kernel; Eqs. 10-12 of the next step recompute the
-//    full-step w of this one, so it is neither stored nor turned into omega.
-// The continuation rule and the start from omega are those of the CPU fix.
+//    full-step w of this one, so it is neither stored nor turned into omega, and the state
+//    stays in omega: per atom, x, v, quat and omega are read and written once, f, torque,
+//    mass, radius and length read once; the mask only for a group other than all.
+// The continuation rule, the start from omega and the steps that look for atoms without a
+// state (FixNVEFincham::starts_possible) are those of the CPU fix.
 
 #include "fix_nve_fincham_kokkos.h"
 
@@ -33,8 +38,9 @@ static constexpr spherocyl_mask_t SHAPE_READ = MASK_MASK | RMASS_MASK | RADIUS_M
     SPHEROCYL_SHAPE_MASK;
 static constexpr spherocyl_mask_t STEP_READ = X_MASK | V_MASK | F_MASK | OMEGA_MASK |
     TORQUE_MASK | SPHEROCYL_QUAT_MASK | SPHEROCYL_FINCHAM_MASK | SHAPE_READ;
-static constexpr spherocyl_mask_t INITIAL_MODIFY = X_MASK | V_MASK | OMEGA_MASK |
-    SPHEROCYL_QUAT_MASK | SPHEROCYL_FINCHAM_MASK;
+static constexpr spherocyl_mask_t STEP_MODIFY = X_MASK | V_MASK | OMEGA_MASK |
+    SPHEROCYL_QUAT_MASK;
+static constexpr spherocyl_mask_t START_MODIFY = STEP_MODIFY | SPHEROCYL_FINCHAM_MASK;
 static constexpr spherocyl_mask_t FINAL_MODIFY = V_MASK | OMEGA_MASK | SPHEROCYL_FINCHAM_MASK;
 static constexpr spherocyl_mask_t SETUP_READ = OMEGA_MASK | MASK_MASK | SPHEROCYL_QUAT_MASK |
     SPHEROCYL_FINCHAM_MASK;
@@ -43,7 +49,7 @@ static constexpr spherocyl_mask_t SETUP_READ = OMEGA_MASK | MASK_MASK | SPHEROCY
 
 template <class DeviceType>
 FixNVEFinchamKokkos<DeviceType>::FixNVEFinchamKokkos(LAMMPS *lmp, int narg, char **arg) :
-    FixNVEFincham(lmp, narg, arg)
+    FixNVEFincham(lmp, narg, arg), all_atoms(false), check(true), restore(false)
 {
   kokkosable = 1;
   fuse_integrate_flag = 1;
@@ -75,6 +81,7 @@ void FixNVEFinchamKokkos<DeviceType>::launch(spherocyl_mask_t read, spherocyl_ma
   dt = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
   ftm2v = force->ftm2v;
+  all_atoms = (groupbit == 1);
 
   copymode = 1;
   Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, Tag>(0, local_count()), *this);
@@ -84,22 +91,38 @@ void FixNVEFinchamKokkos<DeviceType>::launch(spherocyl_mask_t read, spherocyl_ma
 
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::setup(int)
 {
+  check_starts = true;
+  omega_full = true;
   launch<TagFinchamSetup>(SETUP_READ, SPHEROCYL_FINCHAM_MASK);
+}
+
+// whether this step's kernel looks for atoms without a state of this timestep, and whether it
+// takes the half-step omega back from fincham_half
+template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::step_flags()
+{
+  check = starts_possible();
+  restore = omega_full;
+  check_starts = false;
+  omega_full = false;
+  started_dt = update->dt;
 }
 
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::initial_integrate(int)
 {
-  launch<TagFinchamInitial>(STEP_READ, INITIAL_MODIFY);
+  step_flags();
+  launch<TagFinchamInitial>(STEP_READ, check ? START_MODIFY : STEP_MODIFY);
 }
 
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::final_integrate()
 {
+  omega_full = true;
   launch<TagFinchamFinal>(STEP_READ, FINAL_MODIFY);
 }
 
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::fused_integrate(int)
 {
-  launch<TagFinchamFused>(STEP_READ, INITIAL_MODIFY);
+  step_flags();
+  launch<TagFinchamFused>(STEP_READ, check ? START_MODIFY : STEP_MODIFY);
 }
 
 /* ----------------------------------------------------------------------
@@ -134,7 +157,8 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::translate_half(int 
   }
 }
 
-// (re)start if needed, one Fincham step, drift, the half-step omega
+// drift, the half-step omega (back from fincham_half after a full step; (re)started if
+// needed, as the CPU fix's start_leapfrog), one Fincham step
 template <class DeviceType>
 KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::rotate(int i) const
 {
@@ -143,35 +167,35 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::rotate(int i) const
   double q[4] = {quat(i, 0), quat(i, 1), quat(i, 2), quat(i, 3)};
   const double ts[3] = {torque(i, 0) * ftm2v, torque(i, 1) * ftm2v, torque(i, 2) * ftm2v};
   const RotorInertia I = rotor_inertia(rmass(i), radius(i), length(i));
-  double w[3] = {half(i, 0), half(i, 1), half(i, 2)};
-  if (half(i, HALF_DT) != dt) {
+  const double state_dt = (check || restore) ? half(i, HALF_DT) : dt;
+  double om[3];
+  if (state_dt != dt) {
     // no state of this timestep: start from the stored full-step w or from omega
-    double wf[3], tb[3];
-    if (half(i, HALF_DT) > 0.0) {
+    double wf[3], tb[3], wh[3];
+    if (state_dt > 0.0) {
       for (int k = 0; k < 3; k++) wf[k] = full(i, k);
     } else {
-      const double om[3] = {omega(i, 0), omega(i, 1), omega(i, 2)};
+      for (int k = 0; k < 3; k++) om[k] = omega(i, k);
       quat_rotate_inverse(q, om, wf);
     }
     quat_rotate_inverse(q, ts, tb);
-    fincham_start(wf, tb, I, dt, w);
+    fincham_start(wf, tb, I, dt, wh);
+    quat_rotate(q, wh, om);
     half(i, HALF_DT) = dt;
+  } else {
+    for (int k = 0; k < 3; k++) om[k] = restore ? half(i, k) : omega(i, k);
   }
 
-  double om[3];
-  fincham_rotate(q, w, ts, I, dt, om);
+  fincham_rotate(q, om, ts, I, dt);
   for (int k = 0; k < 4; k++) quat(i, k) = q[k];
-  for (int k = 0; k < 3; k++) {
-    half(i, k) = w[k];
-    omega(i, k) = om[k];
-  }
+  for (int k = 0; k < 3; k++) omega(i, k) = om[k];
 }
 
 template <class DeviceType>
 KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamInitial,
                                                                       const int &i) const
 {
-  if (!(mask(i) & groupbit)) return;
+  if (!all_atoms && !(mask(i) & groupbit)) return;
   translate_half(i, 1);
   rotate(i);
 }
@@ -181,14 +205,15 @@ template <class DeviceType>
 KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamFinal,
                                                                       const int &i) const
 {
-  if (!(mask(i) & groupbit)) return;
+  if (!all_atoms && !(mask(i) & groupbit)) return;
   translate_half(i, 1);
   if (half(i, HALF_DT) != dt) return;
   const double q[4] = {quat(i, 0), quat(i, 1), quat(i, 2), quat(i, 3)};
-  const double w[3] = {half(i, 0), half(i, 1), half(i, 2)};
+  const double wh[3] = {omega(i, 0), omega(i, 1), omega(i, 2)};
+  for (int k = 0; k < 3; k++) half(i, k) = wh[k];
   const double ts[3] = {torque(i, 0) * ftm2v, torque(i, 1) * ftm2v, torque(i, 2) * ftm2v};
   double wf[3], om[3];
-  fincham_full_step(q, w, ts, rotor_inertia(rmass(i), radius(i), length(i)), dt, wf, om);
+  fincham_full_step(q, wh, ts, rotor_inertia(rmass(i), radius(i), length(i)), dt, wf, om);
   for (int k = 0; k < 3; k++) {
     full(i, k) = wf[k];
     omega(i, k) = om[k];
@@ -201,7 +226,7 @@ template <class DeviceType>
 KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamFused,
                                                                       const int &i) const
 {
-  if (!(mask(i) & groupbit)) return;
+  if (!all_atoms && !(mask(i) & groupbit)) return;
   translate_half(i, 2);
   rotate(i);
 }

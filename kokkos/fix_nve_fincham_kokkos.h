@@ -57,8 +57,12 @@ template <class DeviceType> class FixNVEFinchamKokkos : public FixNVEFincham {
   spherocyl_view_t<DeviceType, tdual_spherocyl_3> full;
   spherocyl_view_t<DeviceType, tdual_spherocyl_1d> length;
   double dt, dtf, ftm2v;
+  bool all_atoms;    // group all: no mask read
+  bool check;        // this step may have atoms without a state of this timestep
+  bool restore;      // the half-step omega is in fincham_half (the last final was a full step)
 
   template <class Tag> void launch(spherocyl_mask_t read, spherocyl_mask_t modify);
+  void step_flags();
   KOKKOS_INLINE_FUNCTION void translate_half(int i, int kicks) const;
   KOKKOS_INLINE_FUNCTION void rotate(int i) const;
 };

@@ -43,9 +43,11 @@ class AtomVecSpherocyl : virtual public AtomVec {
   // per-atom cylinder length (0 = sphere) and density; registered with Atom
   double *length, *rho;
 
-  // leap-frog state of fix nve/fincham: body-frame w(t + dt/2) and the timestep it belongs to
-  // (HALF_DT; 0: none, the leap-frog starts from omega), and the body-frame full-step w that the
-  // integrator last wrote into omega (continuation check at the start of a run)
+  // leap-frog state of fix nve/fincham besides omega: the half-step omega(t + dt/2) (space
+  // frame) saved when the integrator last wrote the full-step value into omega, and the
+  // timestep the state belongs to (HALF_DT; 0: none, the leap-frog starts from omega); the
+  // body-frame full-step w that the integrator last wrote into omega (continuation check at
+  // the start of a run)
   static constexpr int HALF_DT = 3;
   double **fincham_half, **fincham_full;
 

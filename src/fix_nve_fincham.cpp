@@ -5,16 +5,21 @@
 // Step order (LAMMPS Verlet): initial_integrate sees forces and torques of time t, the force
 // call evaluates t + dt, final_integrate sees those of t + dt.
 //  initial_integrate: v(t + dt/2) = v(t) + dt/2 f(t)/m; x(t + dt) = x(t) + dt v(t + dt/2);
-//    one Fincham step with M(t): w_b(t + dt/2), q(t + dt); omega = R(q(t + dt)) w_b(t + dt/2),
-//    so that the dashpot of the force call sees the half-step w, as it sees v(t + dt/2).
+//    one Fincham step with M(t) from omega(t - dt/2): w_b(t + dt/2), q(t + dt);
+//    omega = R(q(t + dt)) w_b(t + dt/2), so that the dashpot of the force call sees the
+//    half-step w, as it sees v(t + dt/2).
 //  final_integrate: v(t + dt) = v(t + dt/2) + dt/2 f(t + dt)/m; w_b(t + dt) from Eqs. 10-12
 //    with M(t + dt); omega = R(q(t + dt)) w_b(t + dt): computes and dumps see full steps.
 //
-// The leap-frog state lives in the atom style (AtomVecSpherocyl::fincham_half/fincham_full).
-// One rule decides whether it holds (doc/fix_nve_fincham.rst): at the start of a run the state
-// of an atom continues if omega and the quaternion are bit for bit what the integrator left
-// (R(q) fincham_full == omega); otherwise, and for atoms without state (new atoms: fields are
-// created zero), the leap-frog starts from omega at the first step, inverting Eqs. 10-12.
+// The leap-frog state is the half-step omega itself. A final_integrate that writes the
+// full-step omega first saves it in the atom style (AtomVecSpherocyl::fincham_half), and the
+// next initial_integrate puts it back; a final_integrate whose omega nobody sees (the kick
+// alone) leaves it in omega. The two paths give the same bits.
+// One rule decides whether the state holds (doc/fix_nve_fincham.rst): at the start of a run
+// the state of an atom continues if omega and the quaternion are bit for bit what the
+// integrator left (R(q) fincham_full == omega); otherwise, and for atoms without state (new
+// atoms: fields are created zero), the leap-frog starts from omega at the first step,
+// inverting Eqs. 10-12.
 //
 // The rotation runs over batches of atoms copied into small arrays, so that the compiler
 // vectorises the per-atom kernel (spherocyl_fincham.h) across the batch; the Kokkos fix calls
@@ -96,13 +101,13 @@ SPHEROCYL_ALWAYS_INLINE inline void translate_range(double *__restrict x,
 }
 
 // initial_integrate of atoms i0 <= i < i1: velocity Verlet half kick and drift, one Fincham
-// step and the half-step omega in space. Straight loops over flat arrays (restrict pointers
+// step from the half-step omega to the next. Straight loops over flat arrays (restrict pointers
 // as arguments: GCC then vectorises the per-atom kernel across atoms). SCALE: the torque is
 // multiplied by ftm2v (not in SI units, where ftm2v = 1 and the product is the torque itself).
 template <bool SCALE>
 SPHEROCYL_ALWAYS_INLINE inline void
 initial_body(double *__restrict x, double *__restrict v, double *__restrict quat,
-             double *__restrict omega, double *__restrict half, const double *__restrict f,
+             double *__restrict omega, const double *__restrict f,
              const double *__restrict torque, const double *__restrict rmass,
              const double *__restrict radius, const double *__restrict length, int i0, int i1,
              double dt, double dtf, double ftm2v)
@@ -110,23 +115,19 @@ initial_body(double *__restrict x, double *__restrict v, double *__restrict quat
   translate_range<true>(x, v, f, rmass, i0, i1, dt, dtf);
   for (int i = i0; i < i1; i++) {
     double q[4] = {quat[4 * i], quat[4 * i + 1], quat[4 * i + 2], quat[4 * i + 3]};
-    double w[3] = {half[4 * i], half[4 * i + 1], half[4 * i + 2]};
+    double om[3] = {omega[3 * i], omega[3 * i + 1], omega[3 * i + 2]};
     double ts[3] = {torque[3 * i], torque[3 * i + 1], torque[3 * i + 2]};
     if constexpr (SCALE)
       for (int k = 0; k < 3; k++) ts[k] *= ftm2v;
-    double om[3];
-    fincham_rotate(q, w, ts, rotor_inertia(rmass[i], radius[i], length[i]), dt, om);
+    fincham_rotate(q, om, ts, rotor_inertia(rmass[i], radius[i], length[i]), dt);
     for (int k = 0; k < 4; k++) quat[4 * i + k] = q[k];
-    for (int k = 0; k < 3; k++) {
-      half[4 * i + k] = w[k];
-      omega[3 * i + k] = om[k];
-    }
+    for (int k = 0; k < 3; k++) omega[3 * i + k] = om[k];
   }
 }
 
 SPHEROCYL_CLONES void initial_range(double *__restrict x, double *__restrict v,
                                     double *__restrict quat, double *__restrict omega,
-                                    double *__restrict half, const double *__restrict f,
+                                    const double *__restrict f,
                                     const double *__restrict torque,
                                     const double *__restrict rmass,
                                     const double *__restrict radius,
@@ -134,17 +135,18 @@ SPHEROCYL_CLONES void initial_range(double *__restrict x, double *__restrict v,
                                     double dtf, double ftm2v)
 {
   if (ftm2v == 1.0)
-    initial_body<false>(x, v, quat, omega, half, f, torque, rmass, radius, length, i0, i1, dt,
-                        dtf, ftm2v);
+    initial_body<false>(x, v, quat, omega, f, torque, rmass, radius, length, i0, i1, dt, dtf,
+                        ftm2v);
   else
-    initial_body<true>(x, v, quat, omega, half, f, torque, rmass, radius, length, i0, i1, dt,
-                       dtf, ftm2v);
+    initial_body<true>(x, v, quat, omega, f, torque, rmass, radius, length, i0, i1, dt, dtf,
+                       ftm2v);
 }
 
-// final_integrate of atoms i0 <= i < i1: velocity half kick, the full-step w and omega
+// final_integrate of atoms i0 <= i < i1: velocity half kick, the half-step omega saved in
+// half, the full-step w and omega
 SPHEROCYL_CLONES void final_range(double *__restrict v, double *__restrict omega,
-                                  double *__restrict full, const double *__restrict quat,
-                                  const double *__restrict half, const double *__restrict f,
+                                  double *__restrict full, double *__restrict half,
+                                  const double *__restrict quat, const double *__restrict f,
                                   const double *__restrict torque,
                                   const double *__restrict rmass,
                                   const double *__restrict radius,
@@ -154,11 +156,12 @@ SPHEROCYL_CLONES void final_range(double *__restrict v, double *__restrict omega
   translate_range<false>(nullptr, v, f, rmass, i0, i1, 0.0, dtf);
   for (int i = i0; i < i1; i++) {
     const double q[4] = {quat[4 * i], quat[4 * i + 1], quat[4 * i + 2], quat[4 * i + 3]};
-    const double w[3] = {half[4 * i], half[4 * i + 1], half[4 * i + 2]};
+    const double wh[3] = {omega[3 * i], omega[3 * i + 1], omega[3 * i + 2]};
+    for (int k = 0; k < 3; k++) half[4 * i + k] = wh[k];
     const double ts[3] = {torque[3 * i] * ftm2v, torque[3 * i + 1] * ftm2v,
                           torque[3 * i + 2] * ftm2v};
     double wf[3], om[3];
-    fincham_full_step(q, w, ts, rotor_inertia(rmass[i], radius[i], length[i]), dt, wf, om);
+    fincham_full_step(q, wh, ts, rotor_inertia(rmass[i], radius[i], length[i]), dt, wf, om);
     for (int k = 0; k < 3; k++) {
       full[3 * i + k] = wf[k];
       omega[3 * i + k] = om[k];
@@ -204,7 +207,7 @@ template <class Fn> void for_each_run(int nlocal, const int *mask, int groupbit,
 /* ---------------------------------------------------------------------- */
 
 FixNVEFincham::FixNVEFincham(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), avec(nullptr), check_starts(true), started_dt(0.0)
+    Fix(lmp, narg, arg), avec(nullptr), check_starts(true), omega_full(true), started_dt(0.0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix nve/fincham command: it takes no arguments");
   check_atom_style();
@@ -263,6 +266,7 @@ void FixNVEFincham::setup(int /*vflag*/)
   const int *mask = atom->mask;
   const int nlocal = local_count();
   check_starts = true;
+  omega_full = true;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit) || half[i][HALF_DT] == 0.0) continue;
     double w[3];
@@ -275,7 +279,8 @@ void FixNVEFincham::setup(int /*vflag*/)
 /* ----------------------------------------------------------------------
    (re)start the leap-frog of atoms whose state is not of this timestep: from the stored
    full-step w if there is one (a timestep change), else from omega. The staggered w(t - dt/2)
-   is the one whose half kick with M(t) gives w(t): a second-order start.
+   is the one whose half kick with M(t) gives w(t): a second-order start. It goes into omega
+   (in space), where the step reads it.
 ------------------------------------------------------------------------- */
 
 void FixNVEFincham::start_leapfrog(int nlocal)
@@ -293,10 +298,27 @@ void FixNVEFincham::start_leapfrog(int nlocal)
       for (int k = 0; k < 3; k++) wf[k] = full[i][k];
     else
       quat_rotate_inverse(quat[i], omega[i], wf);
+    double wh[3];
     fincham_start(wf, tb, rotor_inertia(atom->rmass[i], atom->radius[i], avec->length[i]), dt,
-                  half[i]);
+                  wh);
+    quat_rotate(quat[i], wh, omega[i]);
     half[i][HALF_DT] = dt;
   }
+}
+
+/* ----------------------------------------------------------------------
+   after a final_integrate that wrote the full-step omega (and after setup: the last step of
+   a run is one), the half-step omega back from fincham_half, for atoms with a state
+------------------------------------------------------------------------- */
+
+void FixNVEFincham::restore_half_step(int nlocal)
+{
+  double **omega = atom->omega, **half = avec->fincham_half;
+  const int *mask = atom->mask;
+  const double dt = update->dt;
+  for (int i = 0; i < nlocal; i++)
+    if ((mask[i] & groupbit) && half[i][HALF_DT] == dt)
+      for (int k = 0; k < 3; k++) omega[i][k] = half[i][k];
 }
 
 /* ----------------------------------------------------------------------
@@ -319,6 +341,8 @@ void FixNVEFincham::initial_integrate(int /*vflag*/)
   if (nlocal == 0) return;
   const Arrays a = arrays_of(atom, avec);
   const double dt = update->dt, dtf = 0.5 * dt * force->ftm2v, ftm2v = force->ftm2v;
+  if (omega_full) restore_half_step(nlocal);
+  omega_full = false;
   if (starts_possible()) {
     if (count_unstarted(a.half, 0, nlocal, dt) > 0) start_leapfrog(nlocal);
     check_starts = false;
@@ -326,17 +350,16 @@ void FixNVEFincham::initial_integrate(int /*vflag*/)
   }
 
   for_each_run(nlocal, atom->mask, groupbit, [&](int i0, int i1) {
-                 initial_range(a.x, a.v, a.quat, a.omega, a.half, a.f, a.torque, a.rmass,
-                               a.radius, a.length, i0, i1, dt, dtf, ftm2v);
+                 initial_range(a.x, a.v, a.quat, a.omega, a.f, a.torque, a.rmass, a.radius,
+                               a.length, i0, i1, dt, dtf, ftm2v);
                });
 }
 
 /* ----------------------------------------------------------------------
    whether anything can read the full-step omega and w of this step: output, a fix at
    end_of_step, the next run (last step), a timeout ending the run. On the other steps the
-   next initial_integrate overwrites omega before anything reads it (its step uses the
-   half-step w alone), so final_integrate does only the velocity kick: the trajectory is the
-   same bit for bit. The rule of LAMMPS's VerletKokkos for fusing final and initial.
+   next initial_integrate steps on from the half-step omega that stays in place, so
+   final_integrate does only the velocity kick: the trajectory is the same bit for bit. The rule of LAMMPS's VerletKokkos for fusing final and initial.
 ------------------------------------------------------------------------- */
 
 bool FixNVEFincham::full_step_seen() const
@@ -363,6 +386,7 @@ void FixNVEFincham::final_integrate()
                  [&](int i0, int i1) { kick_range(a.v, a.f, a.rmass, i0, i1, dtf); });
     return;
   }
+  omega_full = true;
   std::vector<std::pair<int, std::array<double, 3>>> kept;
   if (count_unstarted(a.half, 0, nlocal, dt) > 0)
     for (int i = 0; i < nlocal; i++)
@@ -370,7 +394,7 @@ void FixNVEFincham::final_integrate()
         kept.push_back({i, {atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]}});
 
   for_each_run(nlocal, atom->mask, groupbit, [&](int i0, int i1) {
-                 final_range(a.v, a.omega, a.full, a.quat, a.half, a.f, a.torque, a.rmass,
+                 final_range(a.v, a.omega, a.full, a.half, a.quat, a.f, a.torque, a.rmass,
                              a.radius, a.length, i0, i1, dt, dtf, ftm2v);
                });
   for (auto &[i, w] : kept)

@@ -17,7 +17,8 @@ namespace LAMMPS_NS {
 
 // NVE for spherocylinders: velocity Verlet for translation, Fincham's leap-frog on the
 // body-frame angular velocity (src/spherocyl_fincham.h) for rotation. The leap-frog state is
-// per-atom data of atom_style spherocyl (fincham_half, fincham_full); the fix keeps none.
+// per-atom data: omega, and atom_style spherocyl's fincham_half and fincham_full; the fix
+// keeps none.
 class FixNVEFincham : public Fix {
  public:
   FixNVEFincham(class LAMMPS *, int, char **);
@@ -30,12 +31,14 @@ class FixNVEFincham : public Fix {
  protected:
   class AtomVecSpherocyl *avec;
   bool check_starts;      // setup() ran: look for atoms without a started leap-frog
+  bool omega_full;        // omega is the full-step value; the half-step one is in fincham_half
   double started_dt;      // the timestep of the last such look
 
   void check_atom_style();
   int local_count() const;
   bool full_step_seen() const;
   void start_leapfrog(int nlocal);
+  void restore_half_step(int nlocal);
   bool starts_possible() const;
 };
 

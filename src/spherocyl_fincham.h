@@ -7,8 +7,9 @@
 // Kokkos fix: one per-atom step, the half kick that gives the full-step angular velocity,
 // and the start of the leap-frog from a full-step value.
 //
-// State: body-frame angular velocity at half steps, w(t - dt/2), quaternion at full steps,
-// q(t) (w, i, j, k; body -> space). Euler equations in the body frame (Eq. 6), for moments
+// State: angular velocity at half steps, w(t - dt/2), quaternion at full steps, q(t) (w, i, j,
+// k; body -> space). The step works on the body-frame w; between steps it is kept in space
+// (fincham_rotate). Euler equations in the body frame (Eq. 6), for moments
 // {I_perp, I_perp, I_par} (RotorInertia, spherocyl_inertia.h); the torque M is body-frame
 // and in units where I dw/dt = M (the LAMMPS torque times force->ftm2v).
 //
@@ -16,8 +17,8 @@
 // that is a forward-Euler step of length dt, first order (tests/unit/test_fincham.cpp,
 // FinchamOrder.PrintedVariantIsFirstOrder). Fincham's scheme evaluates it at the full-step
 // w(t) of Eqs. 10-12: a midpoint step, second order (FinchamOrder.TorqueFreeTopIsSecondOrder).
-// The spin about the axis changes only by the axial torque, bit for bit: gyro multiplies
-// nothing in its equation.
+// The spin about the axis changes only by the axial torque: gyro multiplies nothing in its
+// equation (bit for bit within a step; across steps the space-frame storage adds roundoff).
 
 #ifndef LMP_SPHEROCYL_FINCHAM_H
 #define LMP_SPHEROCYL_FINCHAM_H
@@ -97,11 +98,11 @@ SPHEROCYL_INLINE void fincham_step(double q[4], double w[3], const double tb[3],
   fincham_step_variant<true>(q, w, tb, I, dt);
 }
 
-// The rotation part of one time step of an atom, what the integrators call: space-frame
+// The rotation part of one time step of an atom from the body-frame w(t - dt/2): space-frame
 // torque ts (already times ftm2v) -> body frame, one step, and the space-frame angular
 // velocity of the half step R(q(t + dt)) w(t + dt/2) that the contact forces of t + dt see.
-SPHEROCYL_INLINE void fincham_rotate(double q[4], double w[3], const double ts[3],
-                                     const RotorInertia &I, double dt, double omega[3])
+SPHEROCYL_INLINE void fincham_rotate_body(double q[4], double w[3], const double ts[3],
+                                          const RotorInertia &I, double dt, double omega[3])
 {
   double tb[3];
   quat_rotate_inverse(q, ts, tb);
@@ -109,13 +110,28 @@ SPHEROCYL_INLINE void fincham_rotate(double q[4], double w[3], const double ts[3
   quat_rotate(q, w, omega);
 }
 
-// The full-step part after the force call: w(t + dt) from w(t + dt/2) and the space-frame
-// torque M(t + dt), and omega = R(q) w(t + dt) in space, what computes and dumps see.
-SPHEROCYL_INLINE void fincham_full_step(const double q[4], const double w_half[3],
+// What the integrators call each step. The leap-frog state between steps is the space-frame
+// half-step angular velocity itself, omega(t - dt/2) = R(q(t)) w(t - dt/2): it is read in,
+// turned into the body frame, stepped, and written back as omega(t + dt/2). Storing it once,
+// in space (what the contact forces need), instead of a body-frame copy beside omega saves
+// a read and a write per atom and step; the round trip through R(q) costs roundoff only.
+SPHEROCYL_INLINE void fincham_rotate(double q[4], double omega[3], const double ts[3],
+                                     const RotorInertia &I, double dt)
+{
+  double w[3];
+  quat_rotate_inverse(q, omega, w);
+  fincham_rotate_body(q, w, ts, I, dt, omega);
+}
+
+// The full-step part after the force call: from the half-step omega(t + dt/2) (space) and
+// the space-frame torque M(t + dt), the body-frame w(t + dt) and omega = R(q) w(t + dt) in
+// space, what computes and dumps see.
+SPHEROCYL_INLINE void fincham_full_step(const double q[4], const double omega_half[3],
                                         const double ts[3], const RotorInertia &I, double dt,
                                         double w_full[3], double omega[3])
 {
-  double tb[3];
+  double tb[3], w_half[3];
+  quat_rotate_inverse(q, omega_half, w_half);
   quat_rotate_inverse(q, ts, tb);
   fincham_half_kick(w_half, tb, I, dt, w_full);
   quat_rotate(q, w_full, omega);

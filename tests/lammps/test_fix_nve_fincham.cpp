@@ -99,7 +99,8 @@ TEST(FixNveFincham, FreeTopIsSecondOrder)
 }
 
 // Between steps atom->omega is the full-step value: R(q) w_body with w_body the atom style's
-// fincham_full; the axial body spin fincham_full[2] stays constant; E_rot and |L| stay put.
+// fincham_full; the axial body spin fincham_full[2] stays constant (to roundoff: the state is
+// kept in space between steps); E_rot and |L| stay put.
 TEST(FixNveFincham, FullStepOmegaBetweenStepsAndConstantAxialSpin)
 {
   Lammps l;
@@ -117,7 +118,7 @@ TEST(FixNveFincham, FullStepOmegaBetweenStepsAndConstantAxialSpin)
     l.cmd("run 777");
     quat_rotate(l.atom()->quat[i], st[i], w);    // what the continuation check compares
     for (int k = 0; k < 3; k++) EXPECT_EQ(w[k], l.atom()->omega[i][k]);
-    EXPECT_EQ(st[i][2], spin0);
+    EXPECT_NEAR(st[i][2], spin0, 1e-12 * std::fabs(spin0));
     EXPECT_NEAR(l.compute_scalar("erot") / e0, 1.0, 1e-7);
   }
 }
@@ -309,7 +310,8 @@ TEST(FixNveFincham, AtomsCreatedLaterStartFromTheirOmega)
   l.cmd("run 100");
   const double n = std::sqrt(dot3(l.atom()->omega[i], l.atom()->omega[i]));
   EXPECT_NEAR(n, std::sqrt(14.0), 1e-6);
-  EXPECT_EQ(l.fincham_full()[i][2], 3.0);    // axial spin of the free rod (quat 1 0 0 0: w_z)
+  // axial spin of the free rod (quat 1 0 0 0: w_z), to the roundoff of the state kept in space
+  EXPECT_NEAR(l.fincham_full()[i][2], 3.0, 3e-14);
 }
 
 // fix dt/reset changes dt during the run (here every 50 steps, from 1e-3 s down to ~5e-4 s as

@@ -105,7 +105,8 @@ TEST(FinchamKernel, QuatRotateEqualsMatrix)
   for (int k = 0; k < 3; k++) EXPECT_NEAR(back[k], v[k], 1e-15);
 }
 
-// fincham_rotate is the body-frame step between the two rotations of the torque and omega;
+// fincham_rotate_body is the body-frame step between the two rotations of the torque and
+// omega; fincham_rotate the same from and to the space-frame half-step omega;
 // fincham_full_step is the half kick that the next step's Eqs. 10-12 repeat.
 TEST(FinchamKernel, RotateAndFullStepAreTheStepInSpace)
 {
@@ -119,20 +120,26 @@ TEST(FinchamKernel, RotateAndFullStepAreTheStepInSpace)
   quat_rotate_inverse(q2, ts, tb);
   fincham_step(q2, wh2, tb, I, dt);
   quat_rotate(q2, wh2, om2);
-  fincham_rotate(q, wh, ts, I, dt, om);
+  double q3[4] = {q[0], q[1], q[2], q[3]}, om3[3];
+  quat_rotate(q, wh, om3);    // the state in space, as the integrators keep it
+  fincham_rotate_body(q, wh, ts, I, dt, om);
   for (int k = 0; k < 4; k++) EXPECT_EQ(q[k], q2[k]);
   for (int k = 0; k < 3; k++) {
     EXPECT_EQ(wh[k], wh2[k]);
     EXPECT_EQ(om[k], om2[k]);
   }
   EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-15);
-  fincham_full_step(q, wh, ts, I, dt, wf, om);
+  fincham_rotate(q3, om3, ts, I, dt);    // the same step, to roundoff of the round trip
+  for (int k = 0; k < 4; k++) EXPECT_NEAR(q3[k], q[k], 1e-15);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(om3[k], om[k], 1e-14);
+  fincham_full_step(q, om, ts, I, dt, wf, om2);
   quat_rotate_inverse(q, ts, tb);
-  double wt[3];
-  fincham_half_kick(wh, tb, I, dt, wt);
+  double wt[3], wb[3], om4[3];
+  quat_rotate_inverse(q, om, wb);
+  fincham_half_kick(wb, tb, I, dt, wt);
   for (int k = 0; k < 3; k++) EXPECT_EQ(wf[k], wt[k]);
-  quat_rotate(q, wf, om2);
-  for (int k = 0; k < 3; k++) EXPECT_EQ(om[k], om2[k]);
+  quat_rotate(q, wf, om4);
+  for (int k = 0; k < 3; k++) EXPECT_EQ(om2[k], om4[k]);
 }
 
 // The axis precesses about L at |L| / I_perp; the error falls 4x when dt halves.
