@@ -96,15 +96,12 @@ template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::setup(int)
   launch<TagFinchamSetup>(SETUP_READ, SPHEROCYL_FINCHAM_MASK);
 }
 
-// whether this step's kernel looks for atoms without a state of this timestep, and whether it
-// takes the half-step omega back from fincham_half
+// this step's flags (FixNVEFincham::take_step_flags) for the kernel
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::step_flags()
 {
-  check = starts_possible();
-  restore = omega_full;
-  check_starts = false;
-  omega_full = false;
-  started_dt = update->dt;
+  const StepFlags flags = take_step_flags();
+  check = flags.check;
+  restore = flags.restore;
 }
 
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::initial_integrate(int)
@@ -171,16 +168,14 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::rotate(int i) const
   double om[3];
   if (state_dt != dt) {
     // no state of this timestep: start from the stored full-step w or from omega
-    double wf[3], tb[3], wh[3];
+    double wf[3];
     if (state_dt > 0.0) {
       for (int k = 0; k < 3; k++) wf[k] = full(i, k);
     } else {
       for (int k = 0; k < 3; k++) om[k] = omega(i, k);
       quat_rotate_inverse(q, om, wf);
     }
-    quat_rotate_inverse(q, ts, tb);
-    fincham_start(wf, tb, I, dt, wh);
-    quat_rotate(q, wh, om);
+    fincham_start_omega(q, wf, ts, I, dt, om);
     half(i, HALF_DT) = dt;
   } else {
     for (int k = 0; k < 3; k++) om[k] = restore ? half(i, k) : omega(i, k);

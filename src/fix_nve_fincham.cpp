@@ -291,17 +291,15 @@ void FixNVEFincham::start_leapfrog(int nlocal)
   const double dt = update->dt, ftm2v = force->ftm2v;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit) || half[i][HALF_DT] == dt) continue;
-    double wf[3], tb[3];
+    double wf[3];
     const double ts[3] = {torque[i][0] * ftm2v, torque[i][1] * ftm2v, torque[i][2] * ftm2v};
-    quat_rotate_inverse(quat[i], ts, tb);
     if (half[i][HALF_DT] > 0.0)
       for (int k = 0; k < 3; k++) wf[k] = full[i][k];
     else
       quat_rotate_inverse(quat[i], omega[i], wf);
-    double wh[3];
-    fincham_start(wf, tb, rotor_inertia(atom->rmass[i], atom->radius[i], avec->length[i]), dt,
-                  wh);
-    quat_rotate(quat[i], wh, omega[i]);
+    fincham_start_omega(quat[i], wf, ts,
+                        rotor_inertia(atom->rmass[i], atom->radius[i], avec->length[i]), dt,
+                        omega[i]);
     half[i][HALF_DT] = dt;
   }
 }
@@ -333,21 +331,31 @@ bool FixNVEFincham::starts_possible() const
   return check_starts || neighbor->ago == 0 || update->dt != started_dt;
 }
 
+/* ----------------------------------------------------------------------
+   the flags of this initial_integrate, taken on every proc at every step, also on one without
+   atoms now: atoms that reach it later must find the flags of the step they arrive in
+------------------------------------------------------------------------- */
+
+FixNVEFincham::StepFlags FixNVEFincham::take_step_flags()
+{
+  const StepFlags flags{starts_possible(), omega_full};
+  check_starts = false;
+  omega_full = false;
+  started_dt = update->dt;
+  return flags;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixNVEFincham::initial_integrate(int /*vflag*/)
 {
+  const StepFlags flags = take_step_flags();
   const int nlocal = local_count();
   if (nlocal == 0) return;
   const Arrays a = arrays_of(atom, avec);
   const double dt = update->dt, dtf = 0.5 * dt * force->ftm2v, ftm2v = force->ftm2v;
-  if (omega_full) restore_half_step(nlocal);
-  omega_full = false;
-  if (starts_possible()) {
-    if (count_unstarted(a.half, 0, nlocal, dt) > 0) start_leapfrog(nlocal);
-    check_starts = false;
-    started_dt = dt;
-  }
+  if (flags.restore) restore_half_step(nlocal);
+  if (flags.check && count_unstarted(a.half, 0, nlocal, dt) > 0) start_leapfrog(nlocal);
 
   for_each_run(nlocal, atom->mask, groupbit, [&](int i0, int i1) {
                  initial_range(a.x, a.v, a.quat, a.omega, a.f, a.torque, a.rmass, a.radius,
@@ -359,7 +367,8 @@ void FixNVEFincham::initial_integrate(int /*vflag*/)
    whether anything can read the full-step omega and w of this step: output, a fix at
    end_of_step, the next run (last step), a timeout ending the run. On the other steps the
    next initial_integrate steps on from the half-step omega that stays in place, so
-   final_integrate does only the velocity kick: the trajectory is the same bit for bit. The rule of LAMMPS's VerletKokkos for fusing final and initial.
+   final_integrate does only the velocity kick: the trajectory is the same bit for bit. The
+   rule of LAMMPS's VerletKokkos for fusing final and initial.
 ------------------------------------------------------------------------- */
 
 bool FixNVEFincham::full_step_seen() const
@@ -376,17 +385,18 @@ bool FixNVEFincham::full_step_seen() const
 
 void FixNVEFincham::final_integrate()
 {
+  const bool full = full_step_seen();
+  if (full) omega_full = true;    // on every proc, as take_step_flags
   const int nlocal = local_count();
   if (nlocal == 0) return;
 
   const Arrays a = arrays_of(atom, avec);
   const double dt = update->dt, dtf = 0.5 * dt * force->ftm2v, ftm2v = force->ftm2v;
-  if (!full_step_seen()) {
+  if (!full) {
     for_each_run(nlocal, atom->mask, groupbit,
                  [&](int i0, int i1) { kick_range(a.v, a.f, a.rmass, i0, i1, dtf); });
     return;
   }
-  omega_full = true;
   std::vector<std::pair<int, std::array<double, 3>>> kept;
   if (count_unstarted(a.half, 0, nlocal, dt) > 0)
     for (int i = 0; i < nlocal; i++)

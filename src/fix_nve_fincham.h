@@ -32,7 +32,14 @@ class FixNVEFincham : public Fix {
   class AtomVecSpherocyl *avec;
   bool check_starts;      // setup() ran: look for atoms without a started leap-frog
   bool omega_full;        // omega is the full-step value; the half-step one is in fincham_half
-  double started_dt;      // the timestep of the last such look
+  double started_dt;      // the timestep of the last initial_integrate
+
+  // what an initial_integrate does besides the step: take the half-step omega back from
+  // fincham_half (restore), look for atoms without a state of this timestep (check)
+  struct StepFlags {
+    bool check, restore;
+  };
+  StepFlags take_step_flags();
 
   void check_atom_style();
   int local_count() const;

@@ -154,6 +154,19 @@ SPHEROCYL_INLINE void fincham_start(const double w_full[3], const double tb[3],
   }
 }
 
+// The start as the integrators keep it: from the body-frame full-step w(t) and the
+// space-frame torque ts (times ftm2v) of time t, the half-step omega(t - dt/2) in space
+// (R(q) of fincham_start's w(t - dt/2)), where the next fincham_rotate reads it.
+SPHEROCYL_INLINE void fincham_start_omega(const double q[4], const double w_full[3],
+                                          const double ts[3], const RotorInertia &I, double dt,
+                                          double omega[3])
+{
+  double tb[3], w_half[3];
+  quat_rotate_inverse(q, ts, tb);
+  fincham_start(w_full, tb, I, dt, w_half);
+  quat_rotate(q, w_half, omega);
+}
+
 }    // namespace SpherocylKernel
 
 #endif

@@ -12,6 +12,9 @@ C: 1000 steps on 2 ranks against 500 steps + write_restart, then read_restart in
    so the contact forces are summed in another order, and this colliding gas amplifies that
    roundoff (measured 5e-14 and 2e-12 after 500 steps with two roundings of the moments of
    inertia).
+D: ranks that start empty: 8 rods in the first quarter of the box, moving in +x, on 4 ranks
+   in a 4 x 1 x 1 grid; the ranks they reach take up their leap-frog state: the same
+   trajectory as on 1 rank to 1e-8.
 Exit 0 pass, 1 fail, 77 skip (no mpirun).
 """
 import os
@@ -47,6 +50,25 @@ def write_data(path, rng):
                 v = rng.normal(0.0, 10.0, 3)       # m/s: atoms cross subdomains in 1000 steps
                 w = rng.normal(0.0, 600.0, 3)      # rad/s, about equipartition with v
                 vel.append(f"{n} " + " ".join(repr(float(c)) for c in np.concatenate([v, w])))
+    with open(path, "w") as f:
+        f.write("\n".join(lines + vel) + "\n")
+
+
+def write_data_corner(path, rng):
+    """8 rods in x < BOX / 4 moving in +x at about 30 m/s: on 4 ranks of a 4 x 1 x 1 grid,
+    ranks 2 to 4 have no atoms at the start and receive them during the run"""
+    lines = ["fix nve/fincham MPI test, empty ranks", "", "8 atoms", "1 atom types", "",
+             f"0 {BOX} xlo xhi", f"0 {BOX} ylo yhi", f"0 {BOX} zlo zhi", "", "Atoms # spherocyl", ""]
+    vel = ["", "Velocities", ""]
+    for n in range(1, 9):
+        q = rng.normal(size=4)
+        q /= np.linalg.norm(q)
+        x = (0.04 + 0.004 * n, 0.05 * n - 0.025, 0.2)
+        lines.append(f"{n} 1 {DIAM!r} {LEN!r} {RHO!r} {x[0]!r} {x[1]!r} {x[2]!r} "
+                     + " ".join(repr(float(c)) for c in q))
+        v = (30.0 + 2.0 * n, 0.0, 0.0)
+        w = rng.normal(0.0, 600.0, 3)
+        vel.append(f"{n} " + " ".join(repr(float(c)) for c in np.concatenate([v, w])))
     with open(path, "w") as f:
         f.write("\n".join(lines + vel) + "\n")
 
@@ -156,6 +178,26 @@ def main():
         print(f"restart ({tag}): 1000 steps vs 500 + restart + 500 on {nproc} ranks: {d:.3e}")
         if not d <= tol:
             failures.append(f"restart on {nproc} ranks differs by {d:.3e} > {tol}")
+
+    # D: ranks without atoms at the start
+    corner = os.path.join(wd, "corner.data")
+    write_data_corner(corner, np.random.default_rng(20162))
+    ends = {}
+    for nproc in (1, 4):
+        name = f"empty.np{nproc}"
+        lines = [f"processors {nproc} 1 1"] + header(corner, False) + body(1000, f"dump.{name}")
+        run(args, wd, name, lines, nproc)
+        snaps = snapshots(os.path.join(wd, f"dump.{name}"))
+        ends[nproc] = snaps[-1]
+        if nproc == 4:
+            ranks = sorted(set(int(p) for p in snaps[-1][:, 14]))
+            print(f"empty ranks: the rods end on ranks {ranks} (all on rank 0 at the start)")
+            if not (set(int(p) for p in snaps[0][:, 14]) == {0} and max(ranks) >= 2):
+                failures.append(f"empty ranks: the rods did not reach the empty ranks ({ranks})")
+    d = max_diff(ends[1], ends[4])
+    print(f"empty ranks: 1 vs 4 ranks, max scaled difference after 1000 steps {d:.3e}")
+    if not d <= 1e-8:
+        failures.append(f"empty ranks: 1 vs 4 ranks differ by {d:.3e}")
 
     for f in failures:
         print("FAIL:", f)

@@ -72,6 +72,26 @@ TEST(FinchamKernel, StartInvertsHalfKick)
   for (int k = 0; k < 3; k++) EXPECT_GT(std::fabs(wh[k] - wf[k]), 1e-4);    // it did move
 }
 
+// fincham_start_omega is the start in space: the torque into the body frame, fincham_start,
+// the half-step w back into space; its half kick gives back w(t)
+TEST(FinchamKernel, StartInSpaceIsStartBetweenRotations)
+{
+  const RotorInertia I = rotor_from_moments(2.0, 0.5);
+  const double ts[3] = {0.3, -0.2, 0.7}, wf[3] = {1.5, -2.0, 4.0}, dt = 0.01;
+  double q[4] = {0.8, 0.3, -0.4, 0.33};
+  quat_normalize(q);
+  double tb[3], wh[3], expect[3], om[3];
+  quat_rotate_inverse(q, ts, tb);
+  fincham_start(wf, tb, I, dt, wh);
+  quat_rotate(q, wh, expect);
+  fincham_start_omega(q, wf, ts, I, dt, om);
+  for (int k = 0; k < 3; k++) EXPECT_EQ(om[k], expect[k]);
+  double wb[3], back[3];
+  quat_rotate_inverse(q, om, wb);
+  fincham_half_kick(wb, tb, I, dt, back);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(back[k], wf[k], 1e-13);
+}
+
 // The one-division RotorInertia of a spherocylinder equals 1 / I of the principal moments, and
 // its gyroscopic factor is exactly 0 for a sphere.
 TEST(FinchamKernel, RotorInertiaOfSpherocylinder)
