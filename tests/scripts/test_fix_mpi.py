@@ -32,45 +32,49 @@ DT = 2.243721e-4 / 50.0   # the paper's t_c / 50
 COLS = "id xu yu zu vx vy vz omegax omegay omegaz c_q[1] c_q[2] c_q[3] c_q[4]"
 
 
-def write_data(path, rng):
-    a = BOX / NSIDE
-    lines = ["fix nve/fincham MPI test", "", f"{NSIDE**3} atoms", "1 atom types", "",
+def write_rods(path, title, rods):
+    """a data file of rods (x, quaternion, v, omega) in the cubic box of edge BOX"""
+    lines = [title, "", f"{len(rods)} atoms", "1 atom types", "",
              f"0 {BOX} xlo xhi", f"0 {BOX} ylo yhi", f"0 {BOX} zlo zhi", "", "Atoms # spherocyl", ""]
     vel = ["", "Velocities", ""]
-    n = 0
+    for n, (x, q, v, w) in enumerate(rods, start=1):
+        lines.append(f"{n} 1 {DIAM!r} {LEN!r} {RHO!r} {x[0]!r} {x[1]!r} {x[2]!r} "
+                     + " ".join(repr(float(c)) for c in q))
+        vel.append(f"{n} " + " ".join(repr(float(c)) for c in np.concatenate([v, w])))
+    with open(path, "w") as f:
+        f.write("\n".join(lines + vel) + "\n")
+
+
+def unit_quaternion(rng):
+    q = rng.normal(size=4)
+    return q / np.linalg.norm(q)
+
+
+def write_data(path, rng):
+    a = BOX / NSIDE
+    rods = []
     for i in range(NSIDE):
         for j in range(NSIDE):
             for k in range(NSIDE):
-                n += 1
-                q = rng.normal(size=4)
-                q /= np.linalg.norm(q)
+                q = unit_quaternion(rng)
                 x = ((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * a)
-                lines.append(f"{n} 1 {DIAM!r} {LEN!r} {RHO!r} {x[0]!r} {x[1]!r} {x[2]!r} "
-                             + " ".join(repr(float(c)) for c in q))
                 v = rng.normal(0.0, 10.0, 3)       # m/s: atoms cross subdomains in 1000 steps
                 w = rng.normal(0.0, 600.0, 3)      # rad/s, about equipartition with v
-                vel.append(f"{n} " + " ".join(repr(float(c)) for c in np.concatenate([v, w])))
-    with open(path, "w") as f:
-        f.write("\n".join(lines + vel) + "\n")
+                rods.append((x, q, v, w))
+    write_rods(path, "fix nve/fincham MPI test", rods)
 
 
 def write_data_corner(path, rng):
     """8 rods in x < BOX / 4 moving in +x at about 30 m/s: on 4 ranks of a 4 x 1 x 1 grid,
-    ranks 2 to 4 have no atoms at the start and receive them during the run"""
-    lines = ["fix nve/fincham MPI test, empty ranks", "", "8 atoms", "1 atom types", "",
-             f"0 {BOX} xlo xhi", f"0 {BOX} ylo yhi", f"0 {BOX} zlo zhi", "", "Atoms # spherocyl", ""]
-    vel = ["", "Velocities", ""]
+    ranks 1 to 3 have no atoms at the start and receive them during the run"""
+    rods = []
     for n in range(1, 9):
-        q = rng.normal(size=4)
-        q /= np.linalg.norm(q)
+        q = unit_quaternion(rng)
         x = (0.04 + 0.004 * n, 0.05 * n - 0.025, 0.2)
-        lines.append(f"{n} 1 {DIAM!r} {LEN!r} {RHO!r} {x[0]!r} {x[1]!r} {x[2]!r} "
-                     + " ".join(repr(float(c)) for c in q))
         v = (30.0 + 2.0 * n, 0.0, 0.0)
         w = rng.normal(0.0, 600.0, 3)
-        vel.append(f"{n} " + " ".join(repr(float(c)) for c in np.concatenate([v, w])))
-    with open(path, "w") as f:
-        f.write("\n".join(lines + vel) + "\n")
+        rods.append((x, q, v, w))
+    write_rods(path, "fix nve/fincham MPI test, empty ranks", rods)
 
 
 def header(data, pair):
