@@ -21,9 +21,12 @@
 // atoms: fields are created zero), the leap-frog starts from omega at the first step,
 // inverting Eqs. 10-12.
 //
-// The rotation runs over batches of atoms copied into small arrays, so that the compiler
-// vectorises the per-atom kernel (spherocyl_fincham.h) across the batch; the Kokkos fix calls
-// the same kernel per thread.
+// The rotation runs over straight loops of flat arrays, so that the compiler vectorises the
+// per-atom kernel (spherocyl_fincham.h) across atoms; the Kokkos fix calls the same kernel
+// per thread. Where every atom of a type has the same mass, radius and length (the paper's
+// gases, fix pour's rods), initial_integrate takes the rotor inertia from a per-type table
+// instead of computing it per atom each step: the same bits, a quarter less time for the
+// step, as the inertia's arithmetic and the reads of radius and length go.
 
 #include "fix_nve_fincham.h"
 
@@ -43,6 +46,7 @@
 #include "update.h"
 
 #include <array>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -59,6 +63,7 @@ namespace {
 struct Arrays {
   double *x, *v, *quat, *omega, *half, *full;
   const double *f, *torque, *rmass, *radius, *length;
+  const int *type;
 };
 
 // the flat arrays of atoms (nlocal > 0: they exist)
@@ -66,7 +71,7 @@ Arrays arrays_of(Atom *atom, AtomVecSpherocyl *avec)
 {
   return {atom->x[0],  atom->v[0],      atom->quat[0],  atom->omega[0], avec->fincham_half[0],
           avec->fincham_full[0], atom->f[0], atom->torque[0], atom->rmass, atom->radius,
-          avec->length};
+          avec->length, atom->type};
 }
 
 // velocity Verlet half kick (v += dtf f / m) of atoms i0 <= i < i1, and the drift x += dt v
@@ -104,13 +109,15 @@ SPHEROCYL_ALWAYS_INLINE inline void translate_range(double *__restrict x,
 // step from the half-step omega to the next. Straight loops over flat arrays (restrict pointers
 // as arguments: GCC then vectorises the per-atom kernel across atoms). SCALE: the torque is
 // multiplied by ftm2v (not in SI units, where ftm2v = 1 and the product is the torque itself).
-template <bool SCALE>
+// TYPED: the inertia is inertia_of[type] (equal to rotor_inertia of each atom of the type).
+template <bool SCALE, bool TYPED>
 SPHEROCYL_ALWAYS_INLINE inline void
 initial_body(double *__restrict x, double *__restrict v, double *__restrict quat,
              double *__restrict omega, const double *__restrict f,
              const double *__restrict torque, const double *__restrict rmass,
-             const double *__restrict radius, const double *__restrict length, int i0, int i1,
-             double dt, double dtf, double ftm2v)
+             const double *__restrict radius, const double *__restrict length,
+             const int *__restrict type, const RotorInertia *__restrict inertia_of, int i0,
+             int i1, double dt, double dtf, double ftm2v)
 {
   translate_range<true>(x, v, f, rmass, i0, i1, dt, dtf);
   for (int i = i0; i < i1; i++) {
@@ -119,28 +126,49 @@ initial_body(double *__restrict x, double *__restrict v, double *__restrict quat
     double ts[3] = {torque[3 * i], torque[3 * i + 1], torque[3 * i + 2]};
     if constexpr (SCALE)
       for (int k = 0; k < 3; k++) ts[k] *= ftm2v;
-    fincham_rotate(q, om, ts, rotor_inertia(rmass[i], radius[i], length[i]), dt);
+    const RotorInertia inertia =
+        TYPED ? inertia_of[type[i]] : rotor_inertia(rmass[i], radius[i], length[i]);
+    fincham_rotate(q, om, ts, inertia, dt);
     for (int k = 0; k < 4; k++) quat[4 * i + k] = q[k];
     for (int k = 0; k < 3; k++) omega[3 * i + k] = om[k];
   }
 }
 
-SPHEROCYL_CLONES void initial_range(double *__restrict x, double *__restrict v,
-                                    double *__restrict quat, double *__restrict omega,
-                                    const double *__restrict f,
-                                    const double *__restrict torque,
-                                    const double *__restrict rmass,
-                                    const double *__restrict radius,
-                                    const double *__restrict length, int i0, int i1, double dt,
-                                    double dtf, double ftm2v)
+// the two cases of ftm2v for one way of taking the inertia
+template <bool TYPED>
+SPHEROCYL_ALWAYS_INLINE inline void
+initial_cases(double *__restrict x, double *__restrict v, double *__restrict quat,
+              double *__restrict omega, const double *__restrict f,
+              const double *__restrict torque, const double *__restrict rmass,
+              const double *__restrict radius, const double *__restrict length,
+              const int *__restrict type, const RotorInertia *__restrict inertia_of, int i0,
+              int i1, double dt, double dtf, double ftm2v)
 {
   if (ftm2v == 1.0)
-    initial_body<false>(x, v, quat, omega, f, torque, rmass, radius, length, i0, i1, dt, dtf,
-                        ftm2v);
+    initial_body<false, TYPED>(x, v, quat, omega, f, torque, rmass, radius, length, type,
+                               inertia_of, i0, i1, dt, dtf, ftm2v);
   else
-    initial_body<true>(x, v, quat, omega, f, torque, rmass, radius, length, i0, i1, dt, dtf,
-                       ftm2v);
+    initial_body<true, TYPED>(x, v, quat, omega, f, torque, rmass, radius, length, type,
+                              inertia_of, i0, i1, dt, dtf, ftm2v);
 }
+
+// one function per way of taking the inertia: GCC inlines the kernel into each (four
+// instances in one function exceed its inlining limits, and the call is then 3x slower)
+#define SPHEROCYL_INITIAL_RANGE(NAME, TYPED)                                                  \
+  SPHEROCYL_CLONES void NAME(double *__restrict x, double *__restrict v,                     \
+                             double *__restrict quat, double *__restrict omega,               \
+                             const double *__restrict f, const double *__restrict torque,     \
+                             const double *__restrict rmass, const double *__restrict radius, \
+                             const double *__restrict length, const int *__restrict type,     \
+                             const RotorInertia *__restrict inertia_of, int i0, int i1,       \
+                             double dt, double dtf, double ftm2v)                             \
+  {                                                                                           \
+    initial_cases<TYPED>(x, v, quat, omega, f, torque, rmass, radius, length, type,          \
+                         inertia_of, i0, i1, dt, dtf, ftm2v);                                 \
+  }
+SPHEROCYL_INITIAL_RANGE(initial_range, false)
+SPHEROCYL_INITIAL_RANGE(initial_range_typed, true)
+#undef SPHEROCYL_INITIAL_RANGE
 
 // final_integrate of atoms i0 <= i < i1: velocity half kick, the half-step omega saved in
 // half, the full-step w and omega
@@ -207,7 +235,8 @@ template <class Fn> void for_each_run(int nlocal, const int *mask, int groupbit,
 /* ---------------------------------------------------------------------- */
 
 FixNVEFincham::FixNVEFincham(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), avec(nullptr), check_starts(true), omega_full(true), started_dt(0.0)
+    Fix(lmp, narg, arg), avec(nullptr), check_starts(true), omega_full(true), started_dt(0.0),
+    shapes_change_any_step(false)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix nve/fincham command: it takes no arguments");
   check_atom_style();
@@ -240,6 +269,8 @@ void FixNVEFincham::init()
   if (domain->dimension != 3) error->all(FLERR, "Fix nve/fincham requires a 3d simulation");
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix nve/fincham does not support run_style respa");
+  // fix adapt changes radius and mass at any step, not only at neighbor list builds
+  shapes_change_any_step = !modify->get_fix_by_style("^adapt").empty();
 
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++)
@@ -356,11 +387,46 @@ void FixNVEFincham::initial_integrate(int /*vflag*/)
   const double dt = update->dt, dtf = 0.5 * dt * force->ftm2v, ftm2v = force->ftm2v;
   if (flags.restore) restore_half_step(nlocal);
   if (flags.check && count_unstarted(a.half, 0, nlocal, dt) > 0) start_leapfrog(nlocal);
+  if (flags.check || shapes_change_any_step) update_type_inertia(nlocal);
 
+  const RotorInertia *inertia_of = type_inertia.empty() ? nullptr : type_inertia.data();
+  const auto range = inertia_of ? initial_range_typed : initial_range;
   for_each_run(nlocal, atom->mask, groupbit, [&](int i0, int i1) {
-                 initial_range(a.x, a.v, a.quat, a.omega, a.f, a.torque, a.rmass, a.radius,
-                               a.length, i0, i1, dt, dtf, ftm2v);
+                 range(a.x, a.v, a.quat, a.omega, a.f, a.torque, a.rmass, a.radius, a.length,
+                       a.type, inertia_of, i0, i1, dt, dtf, ftm2v);
                });
+}
+
+/* ----------------------------------------------------------------------
+   the rotor inertia of each atom type (type_inertia), if on this proc all atoms of the
+   group of each type have the same mass, radius and length (bit for bit: the table's entry is
+   then what rotor_inertia gives each of them); else an empty table and the step computes it
+   per atom. Shapes and masses change only where atoms arrive or are reshaped (a neighbor
+   list build follows: fix pour, fix deposit, fix spherocyl/shape) or between runs, which is
+   when this is called; with a fix adapt, at every step, and the table stays empty.
+------------------------------------------------------------------------- */
+
+void FixNVEFincham::update_type_inertia(int nlocal)
+{
+  type_inertia.clear();
+  if (shapes_change_any_step) return;
+  const int *type = atom->type, *mask = atom->mask;
+  const double *rmass = atom->rmass, *radius = atom->radius, *length = avec->length;
+  std::vector<int> first(atom->ntypes + 1, -1);
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int j = first[type[i]];
+    if (j < 0)
+      first[type[i]] = i;
+    else if (rmass[i] != rmass[j] || radius[i] != radius[j] || length[i] != length[j])
+      return;
+  }
+  // types without atoms now: NaN, so that an atom reaching the step with a stale table shows
+  static constexpr double NONE = std::numeric_limits<double>::quiet_NaN();
+  type_inertia.assign(atom->ntypes + 1, RotorInertia{NONE, NONE, NONE});
+  for (int t = 1; t <= atom->ntypes; t++)
+    if (first[t] >= 0)
+      type_inertia[t] = rotor_inertia(rmass[first[t]], radius[first[t]], length[first[t]]);
 }
 
 /* ----------------------------------------------------------------------

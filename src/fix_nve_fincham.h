@@ -12,6 +12,9 @@ FixStyle(nve/fincham,FixNVEFincham);
 #define LMP_FIX_NVE_FINCHAM_H
 
 #include "fix.h"
+#include "spherocyl_inertia.h"
+
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -33,6 +36,10 @@ class FixNVEFincham : public Fix {
   bool check_starts;      // setup() ran: look for atoms without a started leap-frog
   bool omega_full;        // omega is the full-step value; the half-step one is in fincham_half
   double started_dt;      // the timestep of the last initial_integrate
+  bool shapes_change_any_step;    // a fix (adapt) may change radius or mass at any step
+  // the rotor inertia of each type where all atoms of a type have one shape and mass; empty
+  // if some do not
+  std::vector<SpherocylKernel::RotorInertia> type_inertia;
 
   // what an initial_integrate does besides the step: take the half-step omega back from
   // fincham_half (restore), look for atoms without a state of this timestep (check)
@@ -46,6 +53,7 @@ class FixNVEFincham : public Fix {
   bool full_step_seen() const;
   void start_leapfrog(int nlocal);
   void restore_half_step(int nlocal);
+  void update_type_inertia(int nlocal);
   bool starts_possible() const;
 };
 

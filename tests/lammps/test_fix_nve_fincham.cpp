@@ -365,3 +365,62 @@ TEST(FixNveFincham, OutputIntervalDoesNotChangeTheTrajectory)
     EXPECT_EQ(sa[1].quat[k], sc[1].quat[k]);
   }
 }
+
+// Where all atoms of each type have one mass, radius and length, the step takes the rotor
+// inertia from a per-type table, else it computes it per atom: the same bits either way. Three
+// rods under a torque, two of one shape and one of another, as types (1, 1, 1) (per atom: type
+// 1 has two shapes) and (1, 1, 2) (the table); between two runs rod 2 becomes longer, so that
+// the second run of (1, 1, 2) must leave the table of the first.
+TEST(FixNveFincham, TypeInertiaTableGivesTheSameBits)
+{
+  Lammps a, b;
+  for (Lammps *l : {&a, &b}) {
+    register_test_torque(*l);
+    l->cmds({"units si", "atom_style spherocyl", "atom_modify map array",
+             "region b block -1 1 -1 1 -1 1", "create_box 2 b",
+             "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.5 0 0",
+             "create_atoms 1 single 0 0.5 0",
+             "group two id 2", "group three id 3",
+             "spherocyl/set all diameter 0.02 length 0.04 density 2600 quat 0.8 0.3 -0.4 0.33",
+             "spherocyl/set three length 0.08 quat 0.1 0.9 0.2 -0.3",
+             "set atom 1 omega 10 -5 20", "set atom 2 omega -4 12 3", "set atom 3 omega 7 2 -9",
+             "fix integ all nve/fincham", "fix tq all test/torque align 1e-4", "timestep 1e-4"});
+  }
+  b.cmd("set atom 3 type 2");
+  for (Lammps *l : {&a, &b})
+    l->cmds({"run 60",
+             "spherocyl/set two length 0.06 density 2600",
+             "run 60"});
+  const auto sa = snapshot(a), sb = snapshot(b);
+  for (int id = 1; id <= 3; id++) {
+    for (int k = 0; k < 3; k++) EXPECT_EQ(sa.at(id).omega[k], sb.at(id).omega[k]) << id;
+    for (int k = 0; k < 4; k++) EXPECT_EQ(sa.at(id).quat[k], sb.at(id).quat[k]) << id;
+  }
+  // the rods turned and their shapes differ (the comparison would hold for rods at rest too)
+  EXPECT_GT(std::fabs(sa.at(2).quat[0] - sa.at(1).quat[0]), 1e-6);
+  EXPECT_GT(std::fabs(sa.at(2).quat[0] - 0.8 / std::sqrt(0.9989)), 1e-3);
+}
+
+// Rods of a type that has no atoms at the start arrive during the run (fix deposit, fix
+// spherocyl/shape): the step takes in their type's inertia at the neighbor list build that
+// follows each insertion (a stale per-type table would give them no or NaN inertia).
+TEST(FixNveFincham, RodsOfANewTypeDepositedDuringARunTurn)
+{
+  Lammps l;
+  register_test_torque(l);
+  l.cmds({"units si", "atom_style spherocyl", "atom_modify map array",
+          "region b block 0 1 0 1 0 1", "create_box 2 b", "create_atoms 1 single 0.5 0.5 0.5",
+          "spherocyl/set all diameter 0.02 length 0.04 density 2600 quat 1 0 0 0",
+          "fix dep all deposit 3 2 20 4711 region b near 0.2 attempt 100",
+          "fix shape all spherocyl/shape type 2 diameter 0.02 length 0.08 density 2600 seed 7",
+          "fix integ all nve/fincham", "fix tq all test/torque const 1e-5 0 0", "timestep 1e-4",
+          "run 100"});
+  ASSERT_EQ(l.atom()->natoms, 4);
+  const double m2 = RHO * volume(0.01, 0.08);
+  for (int i = 0; i < l.atom()->nlocal; i++) {
+    const double *w = l.atom()->omega[i];
+    for (int k = 0; k < 3; k++) ASSERT_TRUE(std::isfinite(w[k])) << l.atom()->tag[i];
+    EXPECT_GT(std::sqrt(dot3(w, w)), 1e-3) << l.atom()->tag[i];
+    if (l.atom()->type[i] == 2) EXPECT_NEAR(l.atom()->rmass[i], m2, 1e-12 * m2);
+  }
+}

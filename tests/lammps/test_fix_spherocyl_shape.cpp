@@ -194,10 +194,9 @@ TEST(FixSpherocylShape, PouredRodsSettleWithFincham)
   pour_setup(l, "fix 1 rods nve/fincham", SHAPE, true, false, "0.052",
              "kn 2.8e6 en 0.3 kt 8.0e5 mu 0.5");
   l.cmds({"compute ke rods ke", "run 100"});
-  if (!all_finite(l))
-    GTEST_SKIP() << "NaN within 100 steps of the first fix pour insertion with fix nve/fincham "
-                    "(atoms inserted during a run reach final_integrate before any "
-                    "initial_integrate); waits on the integrator fix";
+  // atoms inserted during a run reach final_integrate before any initial_integrate, and the
+  // integrator's per-type inertia table must take in their type
+  ASSERT_TRUE(all_finite(l)) << "NaN within 100 steps of the first fix pour insertion";
   // every rod of the first insertion started its leap-frog at the step after it (the fix
   // looks for atoms without state only after setup, a neighbor list build, which fix pour
   // triggers, or a timestep change)
