@@ -107,10 +107,10 @@ SPHEROCYL_ALWAYS_INLINE inline void translate_range(double *__restrict x,
 
 // initial_integrate of atoms i0 <= i < i1: velocity Verlet half kick and drift, one Fincham
 // step from the half-step omega to the next. Straight loops over flat arrays (restrict pointers
-// as arguments: GCC then vectorises the per-atom kernel across atoms). SCALE: the torque is
-// multiplied by ftm2v (not in SI units, where ftm2v = 1 and the product is the torque itself).
-// TYPED: the inertia is inertia_of[type] (equal to rotor_inertia of each atom of the type).
-template <bool SCALE, bool TYPED>
+// as arguments: GCC then vectorises the per-atom kernel across atoms). The torque times ftm2v
+// (1 in SI units: the same bits). TYPED: the inertia is inertia_of[type] (equal to
+// rotor_inertia of each atom of the type).
+template <bool TYPED>
 SPHEROCYL_ALWAYS_INLINE inline void
 initial_body(double *__restrict x, double *__restrict v, double *__restrict quat,
              double *__restrict omega, const double *__restrict f,
@@ -123,9 +123,8 @@ initial_body(double *__restrict x, double *__restrict v, double *__restrict quat
   for (int i = i0; i < i1; i++) {
     double q[4] = {quat[4 * i], quat[4 * i + 1], quat[4 * i + 2], quat[4 * i + 3]};
     double om[3] = {omega[3 * i], omega[3 * i + 1], omega[3 * i + 2]};
-    double ts[3] = {torque[3 * i], torque[3 * i + 1], torque[3 * i + 2]};
-    if constexpr (SCALE)
-      for (int k = 0; k < 3; k++) ts[k] *= ftm2v;
+    const double ts[3] = {torque[3 * i] * ftm2v, torque[3 * i + 1] * ftm2v,
+                          torque[3 * i + 2] * ftm2v};
     const RotorInertia inertia =
         TYPED ? inertia_of[type[i]] : rotor_inertia(rmass[i], radius[i], length[i]);
     fincham_rotate(q, om, ts, inertia, dt);
@@ -134,26 +133,8 @@ initial_body(double *__restrict x, double *__restrict v, double *__restrict quat
   }
 }
 
-// the two cases of ftm2v for one way of taking the inertia
-template <bool TYPED>
-SPHEROCYL_ALWAYS_INLINE inline void
-initial_cases(double *__restrict x, double *__restrict v, double *__restrict quat,
-              double *__restrict omega, const double *__restrict f,
-              const double *__restrict torque, const double *__restrict rmass,
-              const double *__restrict radius, const double *__restrict length,
-              const int *__restrict type, const RotorInertia *__restrict inertia_of, int i0,
-              int i1, double dt, double dtf, double ftm2v)
-{
-  if (ftm2v == 1.0)
-    initial_body<false, TYPED>(x, v, quat, omega, f, torque, rmass, radius, length, type,
-                               inertia_of, i0, i1, dt, dtf, ftm2v);
-  else
-    initial_body<true, TYPED>(x, v, quat, omega, f, torque, rmass, radius, length, type,
-                              inertia_of, i0, i1, dt, dtf, ftm2v);
-}
-
-// one function per way of taking the inertia: GCC inlines the kernel into each (four
-// instances in one function exceed its inlining limits, and the call is then 3x slower)
+// one function per way of taking the inertia, so that GCC inlines the kernel into each (more
+// instances in one function exceed its inlining limits, and the step is then 3x slower)
 #define SPHEROCYL_INITIAL_RANGE(NAME, TYPED)                                                  \
   SPHEROCYL_CLONES void NAME(double *__restrict x, double *__restrict v,                     \
                              double *__restrict quat, double *__restrict omega,               \
@@ -163,8 +144,8 @@ initial_cases(double *__restrict x, double *__restrict v, double *__restrict qua
                              const RotorInertia *__restrict inertia_of, int i0, int i1,       \
                              double dt, double dtf, double ftm2v)                             \
   {                                                                                           \
-    initial_cases<TYPED>(x, v, quat, omega, f, torque, rmass, radius, length, type,          \
-                         inertia_of, i0, i1, dt, dtf, ftm2v);                                 \
+    initial_body<TYPED>(x, v, quat, omega, f, torque, rmass, radius, length, type,           \
+                        inertia_of, i0, i1, dt, dtf, ftm2v);                                  \
   }
 SPHEROCYL_INITIAL_RANGE(initial_range, false)
 SPHEROCYL_INITIAL_RANGE(initial_range_typed, true)
