@@ -424,3 +424,32 @@ TEST(FixNveFincham, RodsOfANewTypeDepositedDuringARunTurn)
     if (l.atom()->type[i] == 2) EXPECT_NEAR(l.atom()->rmass[i], m2, 1e-12 * m2);
   }
 }
+
+// fix adapt changes radius and mass at any step: the step then takes the inertia per atom and
+// step. Two rods whose diameter fix adapt changes every step and a third rod of another shape,
+// as types (1, 1, 2) (the table would hold at the setup) and (1, 1, 1) (per atom anyway):
+// the same bits.
+TEST(FixNveFincham, FixAdaptShapesAreTakenEachStep)
+{
+  Lammps a, b;
+  for (Lammps *l : {&a, &b}) {
+    register_test_torque(*l);
+    l->cmds({"units si", "atom_style spherocyl", "atom_modify map array",
+             "region b block -1 1 -1 1 -1 1", "create_box 2 b",
+             "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.5 0 0",
+             "create_atoms 1 single 0 0.5 0", "group pair id 1 2", "group three id 3",
+             "spherocyl/set all diameter 0.02 length 0.04 density 2600 quat 0.8 0.3 -0.4 0.33",
+             "spherocyl/set three length 0.08", "set atom 1 omega 10 -5 20",
+             "set atom 2 omega -4 12 3", "set atom 3 omega 7 2 -9",
+             "variable d equal 0.02+2e-5*step", "fix ad pair adapt 1 atom diameter v_d",
+             "fix integ all nve/fincham", "fix tq all test/torque align 1e-4", "timestep 1e-4"});
+  }
+  a.cmd("set atom 3 type 2");
+  for (Lammps *l : {&a, &b}) l->cmd("run 60");
+  ASSERT_NEAR(a.atom()->radius[a.index_of(1)], 0.5 * (0.02 + 2e-5 * 60), 1e-12);
+  const auto sa = snapshot(a), sb = snapshot(b);
+  for (int id = 1; id <= 3; id++) {
+    for (int k = 0; k < 3; k++) EXPECT_EQ(sa.at(id).omega[k], sb.at(id).omega[k]) << id;
+    for (int k = 0; k < 4; k++) EXPECT_EQ(sa.at(id).quat[k], sb.at(id).quat[k]) << id;
+  }
+}
