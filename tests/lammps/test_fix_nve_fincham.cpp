@@ -366,39 +366,53 @@ TEST(FixNveFincham, OutputIntervalDoesNotChangeTheTrajectory)
   }
 }
 
-// Where all atoms of each type have one mass, radius and length, the step takes the rotor
-// inertia from a per-type table, else it computes it per atom: the same bits either way. Three
-// rods under a torque, two of one shape and one of another, as types (1, 1, 1) (per atom: type
-// 1 has two shapes) and (1, 1, 2) (the table); between two runs rod 2 becomes longer, so that
-// the second run of (1, 1, 2) must leave the table of the first.
-TEST(FixNveFincham, TypeInertiaTableGivesTheSameBits)
+namespace {
+
+// Three rods under the aligning torque: rods 1 and 2 of one shape (group pair), rod 3 twice as
+// long (group three), of type 1, or 2 if own_type
+void three_rods(Lammps &l, bool own_type)
 {
-  Lammps a, b;
-  for (Lammps *l : {&a, &b}) {
-    register_test_torque(*l);
-    l->cmds({"units si", "atom_style spherocyl", "atom_modify map array",
-             "region b block -1 1 -1 1 -1 1", "create_box 2 b",
-             "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.5 0 0",
-             "create_atoms 1 single 0 0.5 0",
-             "group two id 2", "group three id 3",
-             "spherocyl/set all diameter 0.02 length 0.04 density 2600 quat 0.8 0.3 -0.4 0.33",
-             "spherocyl/set three length 0.08 quat 0.1 0.9 0.2 -0.3",
-             "set atom 1 omega 10 -5 20", "set atom 2 omega -4 12 3", "set atom 3 omega 7 2 -9",
-             "fix integ all nve/fincham", "fix tq all test/torque align 1e-4", "timestep 1e-4"});
-  }
-  b.cmd("set atom 3 type 2");
-  for (Lammps *l : {&a, &b})
-    l->cmds({"run 60",
-             "spherocyl/set two length 0.06 density 2600",
-             "run 60"});
+  register_test_torque(l);
+  l.cmds({"units si", "atom_style spherocyl", "atom_modify map array",
+          "region b block -1 1 -1 1 -1 1", "create_box 2 b", "create_atoms 1 single 0 0 0",
+          "create_atoms 1 single 0.5 0 0", "create_atoms 1 single 0 0.5 0", "group pair id 1 2",
+          "group two id 2", "group three id 3",
+          "spherocyl/set all diameter 0.02 length 0.04 density 2600 quat 0.8 0.3 -0.4 0.33",
+          "spherocyl/set three length 0.08 quat 0.1 0.9 0.2 -0.3", "set atom 1 omega 10 -5 20",
+          "set atom 2 omega -4 12 3", "set atom 3 omega 7 2 -9", "fix integ all nve/fincham",
+          "fix tq all test/torque align 1e-4", "timestep 1e-4"});
+  if (own_type) l.cmd("set atom 3 type 2");
+}
+
+// the quaternions and angular velocities of the three rods are the same bits in a and b
+void expect_same_rotation(Lammps &a, Lammps &b)
+{
   const auto sa = snapshot(a), sb = snapshot(b);
   for (int id = 1; id <= 3; id++) {
     for (int k = 0; k < 3; k++) EXPECT_EQ(sa.at(id).omega[k], sb.at(id).omega[k]) << id;
     for (int k = 0; k < 4; k++) EXPECT_EQ(sa.at(id).quat[k], sb.at(id).quat[k]) << id;
   }
+}
+
+}    // namespace
+
+// Where all atoms of each type have one mass, radius and length, the step takes the rotor
+// inertia from a per-type table, else it computes it per atom: the same bits either way. The
+// three rods as types (1, 1, 1) (per atom: type 1 has two shapes) and (1, 1, 2) (the table);
+// between two runs rod 2 becomes longer, so that the second run of (1, 1, 2) must leave the
+// table of the first.
+TEST(FixNveFincham, TypeInertiaTableGivesTheSameBits)
+{
+  Lammps a, b;
+  three_rods(a, false);
+  three_rods(b, true);
+  for (Lammps *l : {&a, &b})
+    l->cmds({"run 60", "spherocyl/set two length 0.06 density 2600", "run 60"});
+  expect_same_rotation(a, b);
   // the rods turned and their shapes differ (the comparison would hold for rods at rest too)
-  EXPECT_GT(std::fabs(sa.at(2).quat[0] - sa.at(1).quat[0]), 1e-6);
-  EXPECT_GT(std::fabs(sa.at(2).quat[0] - 0.8 / std::sqrt(0.9989)), 1e-3);
+  const auto s = snapshot(a);
+  EXPECT_GT(std::fabs(s.at(2).quat[0] - s.at(1).quat[0]), 1e-6);
+  EXPECT_GT(std::fabs(s.at(2).quat[0] - 0.8 / std::sqrt(0.9989)), 1e-3);
 }
 
 // Rods of a type that has no atoms at the start arrive during the run (fix deposit, fix
@@ -426,30 +440,16 @@ TEST(FixNveFincham, RodsOfANewTypeDepositedDuringARunTurn)
 }
 
 // fix adapt changes radius and mass at any step: the step then takes the inertia per atom and
-// step. Two rods whose diameter fix adapt changes every step and a third rod of another shape,
-// as types (1, 1, 2) (the table would hold at the setup) and (1, 1, 1) (per atom anyway):
-// the same bits.
+// step. Fix adapt changes the diameter of rods 1 and 2 at every step; types (1, 1, 2) (the
+// table would hold at the setup) give the bits of (1, 1, 1) (per atom anyway).
 TEST(FixNveFincham, FixAdaptShapesAreTakenEachStep)
 {
   Lammps a, b;
-  for (Lammps *l : {&a, &b}) {
-    register_test_torque(*l);
-    l->cmds({"units si", "atom_style spherocyl", "atom_modify map array",
-             "region b block -1 1 -1 1 -1 1", "create_box 2 b",
-             "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.5 0 0",
-             "create_atoms 1 single 0 0.5 0", "group pair id 1 2", "group three id 3",
-             "spherocyl/set all diameter 0.02 length 0.04 density 2600 quat 0.8 0.3 -0.4 0.33",
-             "spherocyl/set three length 0.08", "set atom 1 omega 10 -5 20",
-             "set atom 2 omega -4 12 3", "set atom 3 omega 7 2 -9",
-             "variable d equal 0.02+2e-5*step", "fix ad pair adapt 1 atom diameter v_d",
-             "fix integ all nve/fincham", "fix tq all test/torque align 1e-4", "timestep 1e-4"});
-  }
-  a.cmd("set atom 3 type 2");
-  for (Lammps *l : {&a, &b}) l->cmd("run 60");
+  three_rods(a, true);
+  three_rods(b, false);
+  for (Lammps *l : {&a, &b})
+    l->cmds({"variable d equal 0.02+2e-5*step", "fix ad pair adapt 1 atom diameter v_d",
+             "run 60"});
   ASSERT_NEAR(a.atom()->radius[a.index_of(1)], 0.5 * (0.02 + 2e-5 * 60), 1e-12);
-  const auto sa = snapshot(a), sb = snapshot(b);
-  for (int id = 1; id <= 3; id++) {
-    for (int k = 0; k < 3; k++) EXPECT_EQ(sa.at(id).omega[k], sb.at(id).omega[k]) << id;
-    for (int k = 0; k < 4; k++) EXPECT_EQ(sa.at(id).quat[k], sb.at(id).quat[k]) << id;
-  }
+  expect_same_rotation(a, b);
 }
