@@ -26,7 +26,7 @@
 // per thread. Where every atom of a type has the same mass, radius and length (the paper's
 // gases, fix pour's rods), initial_integrate takes the rotor inertia from a per-type table
 // instead of computing it per atom each step: the same bits, a quarter less time for the
-// step, as the inertia's arithmetic and the reads of radius and length go.
+// rotation loop, as the inertia's arithmetic and the reads of radius and length go.
 
 #include "fix_nve_fincham.h"
 
@@ -368,7 +368,7 @@ void FixNVEFincham::initial_integrate(int /*vflag*/)
   const double dt = update->dt, dtf = 0.5 * dt * force->ftm2v, ftm2v = force->ftm2v;
   if (flags.restore) restore_half_step(nlocal);
   if (flags.check && count_unstarted(a.half, 0, nlocal, dt) > 0) start_leapfrog(nlocal);
-  if (flags.check || shapes_change_any_step) update_type_inertia(nlocal);
+  if (flags.check) update_type_inertia(nlocal);
 
   const RotorInertia *inertia_of = type_inertia.empty() ? nullptr : type_inertia.data();
   const auto range = inertia_of ? initial_range_typed : initial_range;
@@ -384,7 +384,8 @@ void FixNVEFincham::initial_integrate(int /*vflag*/)
    then what rotor_inertia gives each of them); else an empty table and the step computes it
    per atom. Shapes and masses change only where atoms arrive or are reshaped (a neighbor
    list build follows: fix pour, fix deposit, fix spherocyl/shape) or between runs, which is
-   when this is called; with a fix adapt, at every step, and the table stays empty.
+   when this is called; with a fix adapt (init) they can change at any step, and the table
+   stays empty from the first step of the run on.
 ------------------------------------------------------------------------- */
 
 void FixNVEFincham::update_type_inertia(int nlocal)
