@@ -11,8 +11,12 @@
 //  fused_integrate (VerletKokkos, steps without output): final_integrate of this step and
 //    initial_integrate of the next in one kernel; Eqs. 10-12 of the next step recompute the
 //    full-step w of this one, so it is neither stored nor turned into omega, and the state
-//    stays in omega: per atom, x, v, quat and omega are read and written once, f, torque,
-//    mass, radius and length read once; the mask only for a group other than all.
+//    stays in omega: per atom, x, v, quat and omega are read and written once, f, torque
+//    and the type read once; the mask only for a group other than all.
+// Mass and inertia come from type_rotor (one entry per type) where on this proc all atoms of
+// each type have one mass and shape: a step then reads the type (4 bytes) instead of the
+// mass, radius and length (24 bytes) of each atom; else it reads those. The table is made on
+// the steps that look for atoms without a state (update_type_rotor).
 // The continuation rule, the start from omega and the steps that look for atoms without a
 // state (FixNVEFincham::starts_possible) are those of the CPU fix.
 
@@ -28,14 +32,18 @@
 #include "spherocyl_math.h"
 #include "update.h"
 
+#include <climits>
+#include <limits>
+
 using namespace LAMMPS_NS;
 using namespace SpherocylKernel;
 
 static constexpr int HALF_DT = AtomVecSpherocyl::HALF_DT;
+static constexpr int NO_ATOM = INT_MAX;    // type_first of a type without atoms
 
 // what the kernels read and write
-static constexpr spherocyl_mask_t SHAPE_READ = MASK_MASK | RMASS_MASK | RADIUS_MASK |
-    SPHEROCYL_SHAPE_MASK;
+static constexpr spherocyl_mask_t SHAPE_READ = MASK_MASK | TYPE_MASK | RMASS_MASK |
+    RADIUS_MASK | SPHEROCYL_SHAPE_MASK;
 static constexpr spherocyl_mask_t STEP_READ = X_MASK | V_MASK | F_MASK | OMEGA_MASK |
     TORQUE_MASK | SPHEROCYL_QUAT_MASK | SPHEROCYL_FINCHAM_MASK | SHAPE_READ;
 static constexpr spherocyl_mask_t STEP_MODIFY = X_MASK | V_MASK | OMEGA_MASK |
@@ -49,7 +57,8 @@ static constexpr spherocyl_mask_t SETUP_READ = OMEGA_MASK | MASK_MASK | SPHEROCY
 
 template <class DeviceType>
 FixNVEFinchamKokkos<DeviceType>::FixNVEFinchamKokkos(LAMMPS *lmp, int narg, char **arg) :
-    FixNVEFincham(lmp, narg, arg), all_atoms(false), check(true), restore(false)
+    FixNVEFincham(lmp, narg, arg), all_atoms(false), check(true), restore(false), typed(false),
+    no_value(std::numeric_limits<double>::quiet_NaN())
 {
   kokkosable = 1;
   fuse_integrate_flag = 1;
@@ -76,6 +85,7 @@ void FixNVEFinchamKokkos<DeviceType>::launch(spherocyl_mask_t read, spherocyl_ma
   fetch_rod_views<DeviceType>(atomKK, *this);
   auto avecKK = dynamic_cast<AtomVecSpherocylKokkos *>(atom->avec);
   mask = atomKK->k_mask.template view<DeviceType>();
+  type = atomKK->k_type.template view<DeviceType>();
   half = avecKK->k_fincham_half.template view<DeviceType>();
   full = avecKK->k_fincham_full.template view<DeviceType>();
   dt = update->dt;
@@ -107,19 +117,103 @@ template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::step_flags()
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::initial_integrate(int)
 {
   step_flags();
+  if (check) update_type_rotor();
   launch<TagFinchamInitial>(STEP_READ, check ? START_MODIFY : STEP_MODIFY);
 }
 
+// per atom: atoms may have arrived at a neighbor list build of this step, after the table
+// was made
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::final_integrate()
 {
   omega_full = true;
+  const bool table = typed;
+  typed = false;
   launch<TagFinchamFinal>(STEP_READ, FINAL_MODIFY);
+  typed = table;
 }
 
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::fused_integrate(int)
 {
   step_flags();
+  if (check) update_type_rotor();
   launch<TagFinchamFused>(STEP_READ, check ? START_MODIFY : STEP_MODIFY);
+}
+
+/* ----------------------------------------------------------------------
+   type_rotor, the CPU fix's type_inertia (FixNVEFincham::update_type_inertia) on the device,
+   with the mass: typed if all atoms of the group of each type on this proc have the same
+   mass, radius and length, bit for bit (the first atom of each type stands for it); else
+   the step reads them per atom. Never with a fix adapt, which may change them at any step.
+------------------------------------------------------------------------- */
+
+template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::update_type_rotor()
+{
+  typed = false;
+  if (shapes_change_any_step) return;
+  atomKK->sync(execution_space, SHAPE_READ);
+  fetch_rod_views<DeviceType>(atomKK, *this);
+  mask = atomKK->k_mask.template view<DeviceType>();
+  type = atomKK->k_type.template view<DeviceType>();
+  all_atoms = (groupbit == 1);
+  const int ntypes = atom->ntypes;
+  if (static_cast<int>(type_rotor.extent(0)) != ntypes + 1) {
+    type_rotor = decltype(type_rotor)("nve/fincham/kk:type_rotor", ntypes + 1);
+    type_first = decltype(type_first)("nve/fincham/kk:type_first", ntypes + 1);
+  }
+  Kokkos::deep_copy(type_first, NO_ATOM);
+  const int n = local_count();
+  int mismatches = 0;
+  copymode = 1;
+  Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, TagFinchamTypeFirst>(0, n), *this);
+  Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, TagFinchamTypeCheck>(0, n), *this,
+                          mismatches);
+  if (mismatches == 0)
+    Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, TagFinchamTypeTable>(0, ntypes + 1),
+                         *this);
+  copymode = 0;
+  typed = (mismatches == 0);
+}
+
+template <class DeviceType>
+KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamTypeFirst,
+                                                                      const int &i) const
+{
+  if (!all_atoms && !(mask(i) & groupbit)) return;
+  Kokkos::atomic_min(&type_first(type(i)), i);
+}
+
+template <class DeviceType>
+KOKKOS_INLINE_FUNCTION void
+FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamTypeCheck, const int &i, int &bad) const
+{
+  if (!all_atoms && !(mask(i) & groupbit)) return;
+  const int j = type_first(type(i));
+  if (rmass(i) != rmass(j) || radius(i) != radius(j) || length(i) != length(j)) bad++;
+}
+
+// types without atoms here: NaN, so that an atom reaching the step with a stale table shows
+template <class DeviceType>
+KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamTypeTable,
+                                                                      const int &t) const
+{
+  const int j = type_first(t);
+  if (j == NO_ATOM) {
+    type_rotor(t) = {no_value, {no_value, no_value, no_value}};
+  } else {
+    type_rotor(t) = {rmass(j), rotor_inertia(rmass(j), radius(j), length(j))};
+  }
+}
+
+template <class DeviceType>
+KOKKOS_INLINE_FUNCTION double FixNVEFinchamKokkos<DeviceType>::mass_of(int i) const
+{
+  return typed ? type_rotor(type(i)).mass : rmass(i);
+}
+
+template <class DeviceType>
+KOKKOS_INLINE_FUNCTION RotorInertia FixNVEFinchamKokkos<DeviceType>::inertia_of(int i) const
+{
+  return typed ? type_rotor(type(i)).inertia : rotor_inertia(rmass(i), radius(i), length(i));
 }
 
 /* ----------------------------------------------------------------------
@@ -145,7 +239,7 @@ template <class DeviceType>
 KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::translate_half(int i,
                                                                            int kicks) const
 {
-  const double dtfm = dtf / rmass(i);
+  const double dtfm = dtf / mass_of(i);
   for (int k = 0; k < 3; k++) {
     const double a = dtfm * f(i, k);
     double vk = v(i, k) + a;
@@ -163,7 +257,7 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::rotate(int i) const
 
   double q[4] = {quat(i, 0), quat(i, 1), quat(i, 2), quat(i, 3)};
   const double ts[3] = {torque(i, 0) * ftm2v, torque(i, 1) * ftm2v, torque(i, 2) * ftm2v};
-  const RotorInertia I = rotor_inertia(rmass(i), radius(i), length(i));
+  const RotorInertia I = inertia_of(i);
   const double state_dt = (check || restore) ? half(i, HALF_DT) : dt;
   double om[3];
   if (state_dt != dt) {
@@ -208,7 +302,7 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinch
   for (int k = 0; k < 3; k++) half(i, k) = wh[k];
   const double ts[3] = {torque(i, 0) * ftm2v, torque(i, 1) * ftm2v, torque(i, 2) * ftm2v};
   double wf[3], om[3];
-  fincham_full_step(q, wh, ts, rotor_inertia(rmass(i), radius(i), length(i)), dt, wf, om);
+  fincham_full_step(q, wh, ts, inertia_of(i), dt, wf, om);
   for (int k = 0; k < 3; k++) {
     full(i, k) = wf[k];
     omega(i, k) = om[k];

@@ -4,8 +4,12 @@
 contacts (frictionless, and with a tangential spring + Coulomb friction): positions relative
 to the box, v, omega and quaternions relative to each atom's own magnitude. With the contact
 statistics on (compute contacts/spherocyl), the pairs in contact and the contact onsets of
-every thermo step are the same numbers on both, the mean overlap agrees to the tolerance."""
+every thermo step are the same numbers on both, the mean overlap agrees to the tolerance.
+Shapes: all rods alike (fix nve/fincham's per-type table of mass and inertia), a third of
+them shorter in the same type (per atom), and two types of two shapes (a table of two); and
+rods of a type without atoms at the start that fix deposit adds during a run (in.kk_deposit)."""
 import os
+import shutil
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
@@ -55,7 +59,9 @@ def main():
     ok = True
     for case, extra in (('frictionless', {'kt': 0.0, 'mu': 0.0}),
                         ('friction', {'kt': 8.0e5, 'mu': 0.5}),
-                        ('stats', {'kt': 0.0, 'mu': 0.0, 'stats': 'yes'})):
+                        ('stats', {'kt': 0.0, 'mu': 0.0, 'stats': 'yes'}),
+                        ('mixed', {'kt': 0.0, 'mu': 0.0, 'shapes': 'mixed'}),
+                        ('types', {'kt': 8.0e5, 'mu': 0.5, 'shapes': 'types'})):
         base = {'n': a.n, 'steps': a.steps, **extra}
         tl.run_lmp(a.lmp, 'in.kk_dense', a.workdir, log=f'log.cpu.{case}', echo='none',
                    variables={**base, 'out': f'dump.cpu.{case}'}, timeout=1800)
@@ -77,7 +83,25 @@ def main():
                 print(f'FAIL: {case} neigh {nf}: {worst:.3e} >= {a.tol}')
             if case == 'stats':
                 ok = compare_stats(a, nf) and ok
-    return 0 if ok else 1
+    return 0 if deposit_agrees(a, kk) and ok else 1
+
+
+def deposit_agrees(a, kk):
+    """in.kk_deposit: rods of a new type arrive during the run; all 4 rods on both."""
+    shutil.copy(os.path.join(tl.ROOT, 'tests', 'kokkos', 'in.kk_deposit'), a.workdir)
+    for side, extra in (('cpu', []), ('kk', kk)):
+        tl.run_lmp(a.lmp, 'in.kk_deposit', a.workdir, log=f'log.{side}.deposit', echo='none',
+                   extra=extra, variables={'out': f'dump.{side}.deposit'}, timeout=600)
+    c = tl.lammpsdump.read_last(os.path.join(a.workdir, 'dump.cpu.deposit'))
+    g = tl.lammpsdump.read_last(os.path.join(a.workdir, 'dump.kk.deposit'))
+    err = tl.per_atom_state_differences(c, g)
+    worst = max(e.max() for e in err.values())
+    print(f'deposit: N={len(c)} max per-atom relative difference '
+          + ' '.join(f'{k}={v.max():.2e}' for k, v in err.items()))
+    if len(c) != 4 or not worst < a.tol:
+        print(f'FAIL: deposit: {len(c)} rods (4 expected), difference {worst:.3e} >= {a.tol}')
+        return False
+    return True
 
 
 if __name__ == '__main__':
