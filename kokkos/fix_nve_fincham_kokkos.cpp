@@ -11,12 +11,11 @@
 //  fused_integrate (VerletKokkos, steps without output): final_integrate of this step and
 //    initial_integrate of the next in one kernel; Eqs. 10-12 of the next step recompute the
 //    full-step w of this one, so it is neither stored nor turned into omega, and the state
-//    stays in omega: per atom, x, v, quat and omega are read and written once, f, torque
-//    and the type read once; the mask only for a group other than all.
-// Mass and inertia come from type_rotor (one entry per type) where on this proc all atoms of
-// each type have one mass and shape: a step then reads the type (4 bytes) instead of the
-// mass, radius and length (24 bytes) of each atom; else it reads those. The table is made on
-// the steps that look for atoms without a state (update_type_rotor).
+//    stays in omega: per atom, x, v, quat and omega are read and written once, f and torque
+//    read once; the mask only for a group other than all.
+// Mass and inertia are constants of the step where on this proc all atoms of the group have
+// one mass, radius and length (find_one_shape, on the steps that look for atoms without a
+// state): a step then reads none of the three (24 bytes per atom); else it reads them.
 // The continuation rule, the start from omega and the steps that look for atoms without a
 // state (FixNVEFincham::starts_possible) are those of the CPU fix.
 
@@ -32,18 +31,16 @@
 #include "spherocyl_math.h"
 #include "update.h"
 
-#include <climits>
-#include <limits>
+#include <cfloat>
 
 using namespace LAMMPS_NS;
 using namespace SpherocylKernel;
 
 static constexpr int HALF_DT = AtomVecSpherocyl::HALF_DT;
-static constexpr int NO_ATOM = INT_MAX;    // type_first of a type without atoms
 
 // what the kernels read and write
-static constexpr spherocyl_mask_t SHAPE_READ = MASK_MASK | TYPE_MASK | RMASS_MASK |
-    RADIUS_MASK | SPHEROCYL_SHAPE_MASK;
+static constexpr spherocyl_mask_t SHAPE_READ = MASK_MASK | RMASS_MASK | RADIUS_MASK |
+    SPHEROCYL_SHAPE_MASK;
 static constexpr spherocyl_mask_t STEP_READ = X_MASK | V_MASK | F_MASK | OMEGA_MASK |
     TORQUE_MASK | SPHEROCYL_QUAT_MASK | SPHEROCYL_FINCHAM_MASK | SHAPE_READ;
 static constexpr spherocyl_mask_t STEP_MODIFY = X_MASK | V_MASK | OMEGA_MASK |
@@ -57,8 +54,8 @@ static constexpr spherocyl_mask_t SETUP_READ = OMEGA_MASK | MASK_MASK | SPHEROCY
 
 template <class DeviceType>
 FixNVEFinchamKokkos<DeviceType>::FixNVEFinchamKokkos(LAMMPS *lmp, int narg, char **arg) :
-    FixNVEFincham(lmp, narg, arg), all_atoms(false), check(true), restore(false), typed(false),
-    no_value(std::numeric_limits<double>::quiet_NaN())
+    FixNVEFincham(lmp, narg, arg), all_atoms(false), check(true), restore(false), one_shape(false),
+    shape_mass(0.0), shape_inertia{0.0, 0.0, 0.0}
 {
   kokkosable = 1;
   fuse_integrate_flag = 1;
@@ -85,7 +82,6 @@ void FixNVEFinchamKokkos<DeviceType>::launch(spherocyl_mask_t read, spherocyl_ma
   fetch_rod_views<DeviceType>(atomKK, *this);
   auto avecKK = dynamic_cast<AtomVecSpherocylKokkos *>(atom->avec);
   mask = atomKK->k_mask.template view<DeviceType>();
-  type = atomKK->k_type.template view<DeviceType>();
   half = avecKK->k_fincham_half.template view<DeviceType>();
   full = avecKK->k_fincham_full.template view<DeviceType>();
   dt = update->dt;
@@ -117,103 +113,104 @@ template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::step_flags()
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::initial_integrate(int)
 {
   step_flags();
-  if (check) update_type_rotor();
+  if (check) find_one_shape();
   launch<TagFinchamInitial>(STEP_READ, check ? START_MODIFY : STEP_MODIFY);
 }
 
-// per atom: atoms may have arrived at a neighbor list build of this step, after the table
-// was made
+// mass and inertia per atom: atoms may have arrived at a neighbor list build of this step,
+// after find_one_shape
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::final_integrate()
 {
   omega_full = true;
-  const bool table = typed;
-  typed = false;
+  const bool shape_found = one_shape;
+  one_shape = false;
   launch<TagFinchamFinal>(STEP_READ, FINAL_MODIFY);
-  typed = table;
+  one_shape = shape_found;
 }
 
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::fused_integrate(int)
 {
   step_flags();
-  if (check) update_type_rotor();
+  if (check) find_one_shape();
   launch<TagFinchamFused>(STEP_READ, check ? START_MODIFY : STEP_MODIFY);
 }
 
 /* ----------------------------------------------------------------------
-   type_rotor, the CPU fix's type_inertia (FixNVEFincham::update_type_inertia) on the device,
-   with the mass: typed if all atoms of the group of each type on this proc have the same
-   mass, radius and length, bit for bit (the first atom of each type stands for it); else
-   the step reads them per atom. Never with a fix adapt, which may change them at any step.
+   one_shape: whether all atoms of the group on this proc have the same mass, radius and
+   length (bit for bit: their smallest and largest values agree), as the CPU fix's per-type
+   table (FixNVEFincham::update_type_inertia) for one type; then the step takes shape_mass and
+   shape_inertia for each of them. Never with a fix adapt, which may change them at any step.
 ------------------------------------------------------------------------- */
 
-template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::update_type_rotor()
+namespace {
+// the smallest and largest mass, radius and length over the atoms of a group
+template <class DeviceType> struct ShapeRange {
+  struct value_type {
+    double lo[3], hi[3];
+  };
+  typename SpherocylKK<DeviceType>::t_float_1d_const rmass, radius;
+  spherocyl_view_t<DeviceType, tdual_spherocyl_1d> length;
+  typename ArrayTypes<DeviceType>::t_int_1d_randomread mask;
+  int groupbit;
+
+  KOKKOS_INLINE_FUNCTION void init(value_type &r) const
+  {
+    for (int k = 0; k < 3; k++) {
+      r.lo[k] = DBL_MAX;
+      r.hi[k] = -DBL_MAX;
+    }
+  }
+  KOKKOS_INLINE_FUNCTION void join(value_type &r, const value_type &o) const
+  {
+    for (int k = 0; k < 3; k++) {
+      r.lo[k] = o.lo[k] < r.lo[k] ? o.lo[k] : r.lo[k];
+      r.hi[k] = o.hi[k] > r.hi[k] ? o.hi[k] : r.hi[k];
+    }
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type &r) const
+  {
+    if (!(mask(i) & groupbit)) return;
+    const double s[3] = {rmass(i), radius(i), length(i)};
+    for (int k = 0; k < 3; k++) {
+      r.lo[k] = s[k] < r.lo[k] ? s[k] : r.lo[k];
+      r.hi[k] = s[k] > r.hi[k] ? s[k] : r.hi[k];
+    }
+  }
+};
+}    // namespace
+
+template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::find_one_shape()
 {
-  typed = false;
+  one_shape = false;
   if (shapes_change_any_step) return;
-  atomKK->sync(execution_space, SHAPE_READ);
-  fetch_rod_views<DeviceType>(atomKK, *this);
-  mask = atomKK->k_mask.template view<DeviceType>();
-  type = atomKK->k_type.template view<DeviceType>();
-  all_atoms = (groupbit == 1);
-  const int ntypes = atom->ntypes;
-  if (static_cast<int>(type_rotor.extent(0)) != ntypes + 1) {
-    type_rotor = decltype(type_rotor)("nve/fincham/kk:type_rotor", ntypes + 1);
-    type_first = decltype(type_first)("nve/fincham/kk:type_first", ntypes + 1);
-  }
-  Kokkos::deep_copy(type_first, NO_ATOM);
   const int n = local_count();
-  int mismatches = 0;
-  copymode = 1;
-  Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, TagFinchamTypeFirst>(0, n), *this);
-  Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType, TagFinchamTypeCheck>(0, n), *this,
-                          mismatches);
-  if (mismatches == 0)
-    Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, TagFinchamTypeTable>(0, ntypes + 1),
-                         *this);
-  copymode = 0;
-  typed = (mismatches == 0);
-}
-
-template <class DeviceType>
-KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamTypeFirst,
-                                                                      const int &i) const
-{
-  if (!all_atoms && !(mask(i) & groupbit)) return;
-  Kokkos::atomic_min(&type_first(type(i)), i);
-}
-
-template <class DeviceType>
-KOKKOS_INLINE_FUNCTION void
-FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamTypeCheck, const int &i, int &bad) const
-{
-  if (!all_atoms && !(mask(i) & groupbit)) return;
-  const int j = type_first(type(i));
-  if (rmass(i) != rmass(j) || radius(i) != radius(j) || length(i) != length(j)) bad++;
-}
-
-// types without atoms here: NaN, so that an atom reaching the step with a stale table shows
-template <class DeviceType>
-KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamTypeTable,
-                                                                      const int &t) const
-{
-  const int j = type_first(t);
-  if (j == NO_ATOM) {
-    type_rotor(t) = {no_value, {no_value, no_value, no_value}};
-  } else {
-    type_rotor(t) = {rmass(j), rotor_inertia(rmass(j), radius(j), length(j))};
-  }
+  if (n == 0) return;
+  atomKK->sync(execution_space, SHAPE_READ);
+  auto avecKK = dynamic_cast<AtomVecSpherocylKokkos *>(atom->avec);
+  ShapeRange<DeviceType> range;
+  range.rmass = atomKK->k_rmass.template view<DeviceType>();
+  range.radius = atomKK->k_radius.template view<DeviceType>();
+  range.length = avecKK->k_length.template view<DeviceType>();
+  range.mask = atomKK->k_mask.template view<DeviceType>();
+  range.groupbit = groupbit;
+  typename ShapeRange<DeviceType>::value_type r;
+  Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType>(0, n), range, r);
+  if (r.lo[0] != r.hi[0] || r.lo[1] != r.hi[1] || r.lo[2] != r.hi[2]) return;
+  one_shape = true;
+  shape_mass = r.lo[0];
+  shape_inertia = rotor_inertia(r.lo[0], r.lo[1], r.lo[2]);
 }
 
 template <class DeviceType>
 KOKKOS_INLINE_FUNCTION double FixNVEFinchamKokkos<DeviceType>::mass_of(int i) const
 {
-  return typed ? type_rotor(type(i)).mass : rmass(i);
+  return one_shape ? shape_mass : rmass(i);
 }
 
 template <class DeviceType>
 KOKKOS_INLINE_FUNCTION RotorInertia FixNVEFinchamKokkos<DeviceType>::inertia_of(int i) const
 {
-  return typed ? type_rotor(type(i)).inertia : rotor_inertia(rmass(i), radius(i), length(i));
+  return one_shape ? shape_inertia : rotor_inertia(rmass(i), radius(i), length(i));
 }
 
 /* ----------------------------------------------------------------------

@@ -23,22 +23,13 @@ struct TagFinchamSetup {};
 struct TagFinchamInitial {};
 struct TagFinchamFinal {};
 struct TagFinchamFused {};
-struct TagFinchamTypeFirst {};
-struct TagFinchamTypeCheck {};
-struct TagFinchamTypeTable {};
-
-// the mass and rotor inertia shared by all atoms of a type (FixNVEFinchamKokkos::type_rotor)
-struct FinchamTypeRotor {
-  double mass;
-  SpherocylKernel::RotorInertia inertia;
-};
 
 // fix nve/fincham on Kokkos: the CPU fix's step (the spherocyl_fincham.h kernels) with the
 // leap-frog state of atom_style spherocyl/kk on the device. Between output steps VerletKokkos
 // fuses final_integrate and the next initial_integrate into one kernel (fused_integrate), as
 // LAMMPS's fix nve/sphere/kk does: each per-atom array is read and written once per step.
-// Where all atoms of each type have one mass and shape, that step reads the type instead of
-// mass, radius and length (a per-type table, as the CPU fix's type_inertia).
+// Where all atoms of the group have one mass and shape, that step takes them as constants
+// and reads no mass, radius or length.
 template <class DeviceType> class FixNVEFinchamKokkos : public FixNVEFincham {
  public:
   typedef DeviceType device_type;
@@ -56,9 +47,6 @@ template <class DeviceType> class FixNVEFinchamKokkos : public FixNVEFincham {
   KOKKOS_INLINE_FUNCTION void operator()(TagFinchamInitial, const int &i) const;
   KOKKOS_INLINE_FUNCTION void operator()(TagFinchamFinal, const int &i) const;
   KOKKOS_INLINE_FUNCTION void operator()(TagFinchamFused, const int &i) const;
-  KOKKOS_INLINE_FUNCTION void operator()(TagFinchamTypeFirst, const int &i) const;
-  KOKKOS_INLINE_FUNCTION void operator()(TagFinchamTypeCheck, const int &i, int &bad) const;
-  KOKKOS_INLINE_FUNCTION void operator()(TagFinchamTypeTable, const int &t) const;
 
  private:
   template <class D, class H> friend void fetch_rod_views(AtomKokkos *, H &);
@@ -66,7 +54,7 @@ template <class DeviceType> class FixNVEFinchamKokkos : public FixNVEFincham {
   typename KK::t_v v, omega;
   typename KK::t_f_const f, torque;
   typename KK::t_float_1d_const rmass, radius;
-  typename AT::t_int_1d_randomread mask, type;
+  typename AT::t_int_1d_randomread mask;
   spherocyl_view_t<DeviceType, tdual_spherocyl_4> quat, half;
   spherocyl_view_t<DeviceType, tdual_spherocyl_3> full;
   spherocyl_view_t<DeviceType, tdual_spherocyl_1d> length;
@@ -74,16 +62,14 @@ template <class DeviceType> class FixNVEFinchamKokkos : public FixNVEFincham {
   bool all_atoms;    // group all: no mask read
   bool check;        // this step may have atoms without a state of this timestep
   bool restore;      // the half-step omega is in fincham_half (the last final was a full step)
-  // per type: the mass and rotor inertia of its atoms (NaN for a type without atoms here),
-  // valid while typed; type_first: the first atom of each type in the group
-  Kokkos::View<FinchamTypeRotor *, DeviceType> type_rotor;
-  Kokkos::View<int *, DeviceType> type_first;
-  bool typed;
-  double no_value;    // NaN (a host constexpr, not callable in a kernel)
+  // one shape: all atoms of the group here have the mass and rotor inertia below
+  bool one_shape;
+  double shape_mass;
+  SpherocylKernel::RotorInertia shape_inertia;
 
   template <class Tag> void launch(spherocyl_mask_t read, spherocyl_mask_t modify);
   void step_flags();
-  void update_type_rotor();
+  void find_one_shape();
   KOKKOS_INLINE_FUNCTION double mass_of(int i) const;
   KOKKOS_INLINE_FUNCTION SpherocylKernel::RotorInertia inertia_of(int i) const;
   KOKKOS_INLINE_FUNCTION void translate_half(int i, int kicks) const;

@@ -5,9 +5,9 @@ contacts (frictionless, and with a tangential spring + Coulomb friction): positi
 to the box, v, omega and quaternions relative to each atom's own magnitude. With the contact
 statistics on (compute contacts/spherocyl), the pairs in contact and the contact onsets of
 every thermo step are the same numbers on both, the mean overlap agrees to the tolerance.
-Shapes: all rods alike (fix nve/fincham's per-type table of mass and inertia), a third of
-them shorter in the same type (per atom), and two types of two shapes (a table of two); and
-rods of a type without atoms at the start that fix deposit adds during a run (in.kk_deposit)."""
+Shapes: all rods alike (fix nve/fincham/kk then takes one mass and inertia), a third of
+them shorter in the same type (per atom), and two types of two shapes; and rods of another
+shape that fix deposit adds during a run, under gravity and in contact (in.kk_deposit)."""
 import os
 import shutil
 import sys
@@ -87,19 +87,22 @@ def main():
 
 
 def deposit_agrees(a, kk):
-    """in.kk_deposit: rods of a new type arrive during the run; all 4 rods on both."""
+    """in.kk_deposit: rods of another shape arrive during the run and touch others."""
     shutil.copy(os.path.join(tl.ROOT, 'tests', 'kokkos', 'in.kk_deposit'), a.workdir)
-    for side, extra in (('cpu', []), ('kk', kk)):
+    for side, extra in (('cpu', []),
+                        ('kk', kk + ['-pk', 'kokkos', 'neigh', 'half', 'newton', 'off'])):
         tl.run_lmp(a.lmp, 'in.kk_deposit', a.workdir, log=f'log.{side}.deposit', echo='none',
                    extra=extra, variables={'out': f'dump.{side}.deposit'}, timeout=600)
     c = tl.lammpsdump.read_last(os.path.join(a.workdir, 'dump.cpu.deposit'))
     g = tl.lammpsdump.read_last(os.path.join(a.workdir, 'dump.kk.deposit'))
     err = tl.per_atom_state_differences(c, g)
     worst = max(e.max() for e in err.values())
-    print(f'deposit: N={len(c)} max per-atom relative difference '
-          + ' '.join(f'{k}={v.max():.2e}' for k, v in err.items()))
-    if len(c) != 4 or not worst < a.tol:
-        print(f'FAIL: deposit: {len(c)} rods (4 expected), difference {worst:.3e} >= {a.tol}')
+    onsets = tl.lammpslog.read_thermo(os.path.join(a.workdir, 'log.cpu.deposit'))[0]['c_cont[2]']
+    print(f'deposit: N={len(c)} contact onsets {onsets[-1]:g}, max per-atom relative '
+          'difference ' + ' '.join(f'{k}={v.max():.2e}' for k, v in err.items()))
+    if len(c) != 8 or not onsets[-1] > 0 or not worst < a.tol:
+        print(f'FAIL: deposit: {len(c)} rods (8 expected), {onsets[-1]:g} contact onsets, '
+              f'difference {worst:.3e} >= {a.tol}')
         return False
     return True
 
