@@ -137,9 +137,10 @@ template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::fused_integrat
 
 /* ----------------------------------------------------------------------
    one_shape: whether all atoms of the group on this proc have the same mass, radius and
-   length (bit for bit: their smallest and largest values agree), as the CPU fix's per-type
-   table (FixNVEFincham::update_type_inertia) for one type; then the step takes shape_mass and
-   shape_inertia for each of them. Never with a fix adapt, which may change them at any step.
+   length (bit for bit: their smallest and largest values agree); then the step takes
+   shape_mass and shape_inertia for each of them. The CPU fix keeps a table per type
+   (FixNVEFincham::update_type_inertia); on a GPU one shape for all is what saves the reads,
+   with no type to read. Never with a fix adapt, which may change them at any step.
 ------------------------------------------------------------------------- */
 
 namespace {
