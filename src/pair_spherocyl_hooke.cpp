@@ -26,6 +26,7 @@
 #include "tokenizer.h"
 #include "update.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -69,12 +70,12 @@ struct QuatAxis {
 };
 
 // moved[i] = 1 for the rods whose axis segment may have moved farther than half since its
-// reference (x0, q0); true if any did. Flat arrays (LAMMPS allocates per-atom arrays
-// contiguously): the check of every rod every step vectorises.
-SPHEROCYL_CLONES bool mark_moved(const double *__restrict x, const double *__restrict x0,
-                                 const double *__restrict q, const double *__restrict q0,
-                                 const double *__restrict length, char *__restrict moved,
-                                 int n, double half)
+// reference (x0, q0), and their indices into list; returns how many. Flat arrays (LAMMPS
+// allocates per-atom arrays contiguously): the check of every rod every step vectorises.
+SPHEROCYL_CLONES int mark_moved(const double *__restrict x, const double *__restrict x0,
+                                const double *__restrict q, const double *__restrict q0,
+                                const double *__restrict length, char *__restrict moved,
+                                int *__restrict list, int n, double half)
 {
   // sqrt(A) + sqrt(B) <= sqrt(2 (A + B)): rods within that bound stay (no square roots, the
   // common case); the others take the exact bound
@@ -87,15 +88,15 @@ SPHEROCYL_CLONES bool mark_moved(const double *__restrict x, const double *__res
     moved[i] = m;
     any |= m;
   }
-  if (!any) return false;
-  any = 0;
+  if (!any) return 0;
+  int count = 0;
   for (int i = 0; i < n; i++)
     if (moved[i]) {
       moved[i] = segment_displacement_bound(&x[3 * i], &x0[3 * i], &q[4 * i], &q0[4 * i],
                                             0.5 * length[i]) > half ? 1 : 0;
-      any |= moved[i];
+      if (moved[i]) list[count++] = i;
     }
-  return any != 0;
+  return count;
 }
 
 // the largest |a[k] - b[k]| over n values; 4 x 4 lanes at a time where the compiler has
@@ -408,18 +409,26 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
   // the owned rods are checked (with the image shift's rounding), the ghosts follow them
   const int nlocal = atom->nlocal;
   if (images_fixed && !same_box(image_box)) images_fixed = false;
-  bool any;
+  if (static_cast<int>(moved_list.size()) < nall) moved_list.resize(nall);
+  int count;
   if (images_fixed) {
-    any = mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
-                     moved.data(), nlocal, half - image_rounding());
-    if (any)
-      for (int g = nlocal; g < nall; g++) moved[g] = moved[image_of[g - nlocal]];
+    count = mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
+                       moved.data(), moved_list.data(), nlocal, half - image_rounding());
+    const int nowned = count;
+    for (int k = 0; k < nowned; k++) {
+      const int o = moved_list[k];
+      for (int e = images_start[o]; e < images_start[o + 1]; e++) {
+        moved[images[e]] = 1;
+        moved_list[count++] = images[e];
+      }
+    }
   } else {
-    any = mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
-                     moved.data(), nall, half);
+    count = mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
+                       moved.data(), moved_list.data(), nall, half);
   }
-  if (any) trim(TRIM_MOVED);
-  return any;
+  nmoved = count;
+  if (count > 0) trim(TRIM_MOVED);
+  return count > 0;
 }
 
 // on one proc every ghost is a periodic image of an owned rod: which one (from the tags)
@@ -442,6 +451,13 @@ void PairSpherocylHooke::find_images()
     }
     image_of[g - nlocal] = o;
   }
+  // each owned rod's images (ghost indices), in ghost order
+  images_start.assign(nlocal + 1, 0);
+  for (int g = nlocal; g < nall; g++) images_start[image_of[g - nlocal] + 1]++;
+  for (int i = 0; i < nlocal; i++) images_start[i + 1] += images_start[i];
+  images.resize(nall - nlocal);
+  std::vector<int> fill(images_start.begin(), images_start.end() - 1);
+  for (int g = nlocal; g < nall; g++) images[fill[image_of[g - nlocal]]++] = g;
   box_of(image_box);
 }
 
@@ -522,14 +538,43 @@ PairSpherocylHooke::trim_distance2(int a, const double aa[3], int b, double marg
   return segment_closest_points(xa, aa, ha, xb, ab, hb, pa, pb, dp);
 }
 
-// how close rods a and b are: 2 closer than r_a + r_b + trim_s (near), 1 closer than
-// r_a + r_b + trim_m (outer), 0 farther
-int PairSpherocylHooke::pair_level(int a, const double aa[3], int b) const
+// how close rods a and b are, both where they are now (rods_now): 2 closer than
+// r_a + r_b + trim_s (near), 1 closer than r_a + r_b + trim_m (outer), 0 farther. The
+// tests of trim_distance2 with every rod moved, on one cache line per rod.
+int PairSpherocylHooke::pair_level(int a, int b) const
 {
-  const double d2 = trim_distance2(a, aa, b, trim_m);
-  const double Rs = atom->radius[a] + atom->radius[b] + trim_s;
-  const double Rm = atom->radius[a] + atom->radius[b] + trim_m;
+  const RodNow &A = rods_now[a], &B = rods_now[b];
+  struct {
+    const double *a;
+    SPHEROCYL_INLINE void axis(double o[3]) const { o[0] = a[0], o[1] = a[1], o[2] = a[2]; }
+  } const rb{B.axis};
+  const double dx[3] = {A.x[0] - B.x[0], A.x[1] - B.x[1], A.x[2] - B.x[2]};
+  double ab[3], pa[3], pb[3], dp[3];
+  if (!prefilter_passes(dx, A.axis, A.h, A.h + A.r + trim_m, rb, B.h, B.h + B.r,
+                        A.r + B.r + trim_m, ab))
+    return 0;
+  const double d2 = (A.h == 0.0 && B.h == 0.0)
+      ? dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]
+      : segment_closest_points(A.x, A.axis, A.h, B.x, ab, B.h, pa, pb, dp);
+  const double Rs = A.r + B.r + trim_s;
+  const double Rm = A.r + B.r + trim_m;
   return d2 < Rs * Rs ? 2 : (d2 < Rm * Rm ? 1 : 0);
+}
+
+// every rod's state now, for pair_level
+void PairSpherocylHooke::take_rods_now()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  double **x = atom->x, **quat = atom->quat;
+  const double *radius = atom->radius, *length = avec->length;
+  rods_now.resize(nall);
+  for (int a = 0; a < nall; a++) {
+    RodNow &r = rods_now[a];
+    for (int k = 0; k < 3; k++) r.x[k] = x[a][k];
+    quat_to_axis(quat[a], r.axis);
+    r.h = 0.5 * length[a];
+    r.r = radius[a];
+  }
 }
 
 // whether rods a and b are near, for an outer pair (the pre-filter at the near margin)
@@ -553,15 +598,15 @@ bool PairSpherocylHooke::set_near(int p, int i, bool is_near)
   return true;
 }
 
-// all pairs of row ii checked again for both levels (ai: the axis of its rod); returns true
-// if a near pair changed
-bool PairSpherocylHooke::check_row(int ii, const double ai[3])
+// all pairs of row ii checked again for both levels, every rod where it is now; returns
+// true if a near pair changed
+bool PairSpherocylHooke::check_row(int ii)
 {
   const int i = list->ilist[ii];
   const int *jlist = list->firstneigh[i];
   bool changed = false;
   for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++) {
-    const int level = pair_level(i, ai, jlist[p - pair_start[ii]] & NEIGHMASK);
+    const int level = pair_level(i, jlist[p - pair_start[ii]] & NEIGHMASK);
     outer[p] = level > 0 ? 1 : 0;
     changed = set_near(p, i, level == 2) || changed;
   }
@@ -612,6 +657,27 @@ void PairSpherocylHooke::flatten_near()
   for (int ii = 0; ii < list->inum; ii++)
     for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++)
       near_flat.push_back({ii, near[k].jj, near[k].j});
+}
+
+// near_flat again after the rows in dirty_rows were collected again (a few rows of many):
+// the other rows' runs are copied whole, the dirty rows' entries taken from near
+void PairSpherocylHooke::patch_near_flat()
+{
+  std::sort(dirty_rows.begin(), dirty_rows.end());
+  flat_next.clear();
+  auto from = near_flat.cbegin();
+  const auto by_row = [](const FlatPair &e, int ii) { return e.ii < ii; };
+  for (const int ii : dirty_rows) {
+    const auto lo = std::lower_bound(from, near_flat.cend(), ii, by_row);
+    auto hi = lo;
+    while (hi != near_flat.cend() && hi->ii == ii) ++hi;
+    flat_next.insert(flat_next.end(), from, lo);
+    for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++)
+      flat_next.push_back({ii, near[k].jj, near[k].j});
+    from = hi;
+  }
+  flat_next.insert(flat_next.end(), from, near_flat.cend());
+  near_flat.swap(flat_next);
 }
 
 // each rod's outer pairs, as i or as j (with the other rod), and each row's, from the outer
@@ -683,8 +749,8 @@ void PairSpherocylHooke::trim(TrimScope scope)
   }
   if (scope == TRIM_MOVED) {
     // a rod that left its outer reference: the outer pairs are made again
-    for (int a = 0; a < nall; a++)
-      if (moved[a] && outer_left(a)) {
+    for (int k = 0; k < nmoved; k++)
+      if (outer_left(moved_list[k])) {
         scope = TRIM_ALL_PAIRS;
         break;
       }
@@ -696,8 +762,9 @@ void PairSpherocylHooke::trim(TrimScope scope)
       for (int ii = 0; ii < inum; ii++)
         if (check_row_outer(ii)) collect_row(ii);
     } else {
+      take_rods_now();
       for (int ii = 0; ii < inum; ii++)
-        if (check_row(ii, axis_of(ilist[ii]).data()) || scope == TRIM_NEW_LIST) collect_row(ii);
+        if (check_row(ii) || scope == TRIM_NEW_LIST) collect_row(ii);
       index_outer_pairs();
       if (nall > 0) {
         outer_x.assign(x[0], x[0] + 3 * nall);
@@ -709,8 +776,8 @@ void PairSpherocylHooke::trim(TrimScope scope)
     dirty_rows.clear();
     // each moved rod checks its outer pairs with its own axis (the pairs come with the
     // other rod: no walk through the list)
-    for (int a = 0; a < nall; a++) {
-      if (!moved[a]) continue;
+    for (int k = 0; k < nmoved; k++) {
+      const int a = moved_list[k];
       const auto aa = axis_of(a);
       for (int e = outer_start[a]; e < outer_start[a + 1]; e++) {
         const int p = outer_pair[e], ii = pair_ii[p];
@@ -725,8 +792,9 @@ void PairSpherocylHooke::trim(TrimScope scope)
       collect_row(ii);
       row_dirty[ii] = 0;
     }
+    if (!dirty_rows.empty()) patch_near_flat();
   }
-  if (scope != TRIM_MOVED || !dirty_rows.empty()) flatten_near();
+  if (scope != TRIM_MOVED) flatten_near();
 
   if (scope != TRIM_MOVED) {
     // every rod was checked where it is: all take their present state (the arrays are flat)
@@ -736,8 +804,8 @@ void PairSpherocylHooke::trim(TrimScope scope)
     }
     moved.assign(nall, 0);
   } else {
-    for (int a = 0; a < nall; a++) {
-      if (!moved[a]) continue;
+    for (int m = 0; m < nmoved; m++) {
+      const int a = moved_list[m];
       for (int k = 0; k < 3; k++) trim_x[3 * a + k] = x[a][k];
       for (int k = 0; k < 4; k++) trim_q[4 * a + k] = quat[a][k];
       moved[a] = 0;

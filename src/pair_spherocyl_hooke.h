@@ -110,7 +110,7 @@ class PairSpherocylHooke : public Pair {
     int ii, jj, j;    // the row (ilist index) and NearPair
   };
   // all near pairs in list order, what the force loop reads (most rows of a gas have none)
-  std::vector<FlatPair> near_flat;
+  std::vector<FlatPair> near_flat, flat_next;    // flat_next: patch_near_flat's buffer
   std::vector<char> row_dirty;             // per ilist index: a pair changed this step
   std::vector<int> dirty_rows;
   std::vector<char> keep;                  // per pair of the neighbor list: near or not
@@ -120,7 +120,13 @@ class PairSpherocylHooke : public Pair {
   std::vector<int> outer_pair, outer_other;    // per entry: the pair and the other rod
   std::vector<int> outer_row_start;        // per ilist index: first of its outer pairs in
   std::vector<int> outer_row_pair;         // outer_row_pair
+  struct alignas(64) RodNow {    // a rod now, one cache line: a check of every listed pair
+    double x[3], axis[3], h, r;
+  };
+  std::vector<RodNow> rods_now;
   std::vector<char> moved;                 // per owned and ghost rod: beyond its reference
+  std::vector<int> moved_list;             // the rods marked in moved (a few of many), nmoved
+  int nmoved = 0;
   std::vector<double> trim_x, trim_q;      // each rod's near reference position and quaternion
   std::vector<double> outer_x, outer_q;    // the outer references (common to all rods)
   std::array<double, 9> trim_box{};        // the box when the rods took a common reference
@@ -129,6 +135,7 @@ class PairSpherocylHooke : public Pair {
   bool refs_outer;         // the near references are the outer ones (a check of every pair)
   bool images_fixed;       // one proc, the box of the list: each ghost moves with its rod
   std::vector<int> image_of;               // per ghost: the owned rod it is an image of
+  std::vector<int> images_start, images;   // per owned rod: its ghosts, from images_start[i]
   std::array<double, 9> image_box{};       // the box when image_of was found
   double trim_hmax;        // largest half length, owned and ghost rods
   double trim_count[4];    // trims made, per TrimScope (extract: trim_new_list, ...)
@@ -143,7 +150,8 @@ class PairSpherocylHooke : public Pair {
   enum TrimScope { TRIM_NEW_LIST, TRIM_ALL_PAIRS, TRIM_MOVED, TRIM_OUTER_PAIRS };
   void trim(TrimScope scope);
   double trim_distance2(int a, const double aa[3], int b, double margin) const;
-  int pair_level(int a, const double aa[3], int b) const;
+  int pair_level(int a, int b) const;
+  void take_rods_now();
   bool segments_near(int a, const double aa[3], int b) const;
   double common_bound(const std::vector<double> &x0, const std::vector<double> &q0,
                       const std::array<double, 9> &box) const;
@@ -154,11 +162,12 @@ class PairSpherocylHooke : public Pair {
   bool same_box(const std::array<double, 9> &b) const;
   double image_rounding() const;
   bool set_near(int p, int i, bool is_near);
-  bool check_row(int ii, const double ai[3]);
+  bool check_row(int ii);
   bool check_row_outer(int ii);
   std::array<double, 3> axis_of(int a) const;
   void collect_row(int ii);
   void flatten_near();    // near_flat from the rows' near pairs
+  void patch_near_flat();    // near_flat again for the rows in dirty_rows
   double trim_margin() const;
   double trim_outer_margin(double s) const;
   template <class Fn> void for_each_pair(Fn fn);
