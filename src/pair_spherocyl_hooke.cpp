@@ -62,11 +62,16 @@ static constexpr double DT_WARN = 0.1, DT_ERROR = 0.5;
 
 namespace {
 
-// a rod's axis from a quaternion, read when the pre-filter asks for it (host data; the
-// host/device mark only lets CUDA builds instantiate the shared kernel for it, as AtomRod)
-struct QuatAxis {
-  const double *q;
-  SPHEROCYL_INLINE void axis(double a[3]) const { quat_to_axis(q, a); }
+// a rod's stored axis, read when the pre-filter asks for it (host data; the host/device
+// mark only lets CUDA builds instantiate the shared kernel for it, as AtomRod)
+struct StoredAxis {
+  const double *a;
+  SPHEROCYL_INLINE void axis(double o[3]) const
+  {
+    o[0] = a[0];
+    o[1] = a[1];
+    o[2] = a[2];
+  }
 };
 
 // moved[i] = 1 for the rods whose axis segment may have moved farther than half since its
@@ -372,7 +377,7 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
   if (list_rebuilt) {
     // neigh_trim auto: trim a list with many pairs per rod (that is, long rods)
     bool on = trim_mode == TRIM_YES;
-    if (trim_mode == TRIM_AUTO && list->inum > 0) {
+    if (trim_mode == TRIM_AUTO && shapes_fixed && list->inum > 0) {
       bigint npairs = 0;
       for (int ii = 0; ii < list->inum; ii++) npairs += list->numneigh[list->ilist[ii]];
       on = npairs > TRIM_AUTO_PAIRS * list->inum;
@@ -417,10 +422,7 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
     const int nowned = count;
     for (int k = 0; k < nowned; k++) {
       const int o = moved_list[k];
-      for (int e = images_start[o]; e < images_start[o + 1]; e++) {
-        moved[images[e]] = 1;
-        moved_list[count++] = images[e];
-      }
+      for (int e = images_start[o]; e < images_start[o + 1]; e++) moved_list[count++] = images[e];
     }
   } else {
     count = mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
@@ -510,87 +512,75 @@ double PairSpherocylHooke::image_rounding() const
   return 8.0 * std::numeric_limits<double>::epsilon() * 2.0 * big;
 }
 
-// the squared distance of the axis segments of rods a and b as the trimmed list sees them,
-// or infinity where the contact kernel's exact pre-filter finds them farther apart than
-// r_a + r_b + margin (what the full test would reject too). aa is rod a's axis (a rod that
-// moved checks all its pairs with one axis). Rod a is where it is now (it takes this state
-// as its reference); rod b is at its own near reference unless it also moved this step: a
-// pair left out is then farther than r_a + r_b + trim_s between the two references, and
-// stays apart while each rod is within trim_s / 2 of its own. (Rod b where it is now would
-// not do: b may have moved by up to trim_s / 2 from its reference before the check and by
-// as much back after it, a full trim_s, unseen.)
-SPHEROCYL_ALWAYS_INLINE inline double
-PairSpherocylHooke::trim_distance2(int a, const double aa[3], int b, double margin) const
+// the squared distance of the axis segments of rods a and b at their near references
+// (refs), or infinity where the contact kernel's exact pre-filter finds them farther apart
+// than r_a + r_b + margin (what the full test would reject too). A rod checked now takes its
+// present state as its reference first (take_refs, take_ref); the other rod of a pair stays
+// at its own: a pair left out is then farther than r_a + r_b + trim_s between the two
+// references, and stays apart while each rod is within trim_s / 2 of its own. (Rod b where it
+// is now would not do: b may have moved by up to trim_s / 2 from its reference before the
+// check and by as much back after it, a full trim_s, unseen.)
+SPHEROCYL_ALWAYS_INLINE inline double PairSpherocylHooke::trim_distance2(int a, int b,
+                                                                         double margin) const
 {
-  const double *radius = atom->radius, *length = avec->length;
-  const double *xa = atom->x[a];
-  const bool b_now = moved[b] != 0;
-  const double *xb = b_now ? atom->x[b] : &trim_x[3 * b];
-  const QuatAxis rb{b_now ? atom->quat[b] : &trim_q[4 * b]};
-  const double ha = 0.5 * length[a], hb = 0.5 * length[b];
-  const double dx[3] = {xa[0] - xb[0], xa[1] - xb[1], xa[2] - xb[2]};
-  double ab[3], pa[3], pb[3], dp[3];
-  if (!prefilter_passes(dx, aa, ha, ha + radius[a] + margin, rb, hb, hb + radius[b],
-                        radius[a] + radius[b] + margin, ab))
-    return std::numeric_limits<double>::infinity();
-  // two spheres: the centres' distance
-  if (ha == 0.0 && hb == 0.0) return dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-  return segment_closest_points(xa, aa, ha, xb, ab, hb, pa, pb, dp);
-}
-
-// how close rods a and b are, both where they are now (rods_now): 2 closer than
-// r_a + r_b + trim_s (near), 1 closer than r_a + r_b + trim_m (outer), 0 farther. The
-// tests of trim_distance2 with every rod moved, on one cache line per rod.
-int PairSpherocylHooke::pair_level(int a, int b) const
-{
-  const RodNow &A = rods_now[a], &B = rods_now[b];
-  struct {
-    const double *a;
-    SPHEROCYL_INLINE void axis(double o[3]) const { o[0] = a[0], o[1] = a[1], o[2] = a[2]; }
-  } const rb{B.axis};
+  const RodRef &A = refs[a], &B = refs[b];
+  const StoredAxis rb{B.axis};
   const double dx[3] = {A.x[0] - B.x[0], A.x[1] - B.x[1], A.x[2] - B.x[2]};
   double ab[3], pa[3], pb[3], dp[3];
-  if (!prefilter_passes(dx, A.axis, A.h, A.h + A.r + trim_m, rb, B.h, B.h + B.r,
-                        A.r + B.r + trim_m, ab))
-    return 0;
-  const double d2 = (A.h == 0.0 && B.h == 0.0)
-      ? dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]
-      : segment_closest_points(A.x, A.axis, A.h, B.x, ab, B.h, pa, pb, dp);
-  const double Rs = A.r + B.r + trim_s;
-  const double Rm = A.r + B.r + trim_m;
+  if (!prefilter_passes(dx, A.axis, A.h, A.h + A.r + margin, rb, B.h, B.h + B.r,
+                        A.r + B.r + margin, ab))
+    return std::numeric_limits<double>::infinity();
+  // two spheres: the centres' distance
+  if (A.h == 0.0 && B.h == 0.0) return dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+  return segment_closest_points(A.x, A.axis, A.h, B.x, ab, B.h, pa, pb, dp);
+}
+
+// how close rods a and b are: 2 closer than r_a + r_b + trim_s (near), 1 closer than
+// r_a + r_b + trim_m (outer), 0 farther
+int PairSpherocylHooke::pair_level(int a, int b) const
+{
+  const double d2 = trim_distance2(a, b, trim_m);
+  const double Rs = refs[a].r + refs[b].r + trim_s;
+  const double Rm = refs[a].r + refs[b].r + trim_m;
   return d2 < Rs * Rs ? 2 : (d2 < Rm * Rm ? 1 : 0);
 }
 
-// every rod's state now, for pair_level
-void PairSpherocylHooke::take_rods_now()
+// whether rods a and b are near, for an outer pair (the pre-filter at the near margin)
+bool PairSpherocylHooke::segments_near(int a, int b) const
+{
+  const double R = refs[a].r + refs[b].r + trim_s;
+  return trim_distance2(a, b, trim_s) < R * R;
+}
+
+// rod a takes its present state as its near reference: for the pair tests (refs, one cache
+// line per rod, the axis from the quaternion once) and for mark_moved (trim_x, trim_q)
+void PairSpherocylHooke::take_ref(int a)
+{
+  const double *x = atom->x[a], *q = atom->quat[a];
+  RodRef &r = refs[a];
+  for (int k = 0; k < 3; k++) r.x[k] = trim_x[3 * a + k] = x[k];
+  for (int k = 0; k < 4; k++) trim_q[4 * a + k] = q[k];
+  quat_to_axis(q, r.axis);
+  r.h = 0.5 * avec->length[a];
+  r.r = atom->radius[a];
+}
+
+void PairSpherocylHooke::take_refs()
 {
   const int nall = atom->nlocal + atom->nghost;
-  double **x = atom->x, **quat = atom->quat;
-  const double *radius = atom->radius, *length = avec->length;
-  rods_now.resize(nall);
-  for (int a = 0; a < nall; a++) {
-    RodNow &r = rods_now[a];
-    for (int k = 0; k < 3; k++) r.x[k] = x[a][k];
-    quat_to_axis(quat[a], r.axis);
-    r.h = 0.5 * length[a];
-    r.r = radius[a];
-  }
+  refs.resize(nall);
+  trim_x.resize(3 * nall);
+  trim_q.resize(4 * nall);
+  for (int a = 0; a < nall; a++) take_ref(a);
 }
 
-// whether rods a and b are near, for an outer pair (the pre-filter at the near margin)
-bool PairSpherocylHooke::segments_near(int a, const double aa[3], int b) const
-{
-  const double R = atom->radius[a] + atom->radius[b] + trim_s;
-  return trim_distance2(a, aa, b, trim_s) < R * R;
-}
-
-// pair p (row atom i, its jj-th neighbor) near or not; returns true if that changed
-bool PairSpherocylHooke::set_near(int p, int i, bool is_near)
+// pair p (of row ii) near or not; returns true if that changed
+bool PairSpherocylHooke::set_near(int p, int ii, bool is_near)
 {
   if (is_near == (keep[p] != 0)) return false;
   if (!is_near && use_history) {
     // apart by more than the skin: no contact, no spring
-    const int jj = p - pair_start[pair_ii[p]];
+    const int i = list->ilist[ii], jj = p - pair_start[ii];
     fix_history->firstflag[i][jj] = 0;
     for (int k = 0; k < SIZE_HISTORY; k++) fix_history->firstvalue[i][SIZE_HISTORY * jj + k] = 0.0;
   }
@@ -608,7 +598,7 @@ bool PairSpherocylHooke::check_row(int ii)
   for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++) {
     const int level = pair_level(i, jlist[p - pair_start[ii]] & NEIGHMASK);
     outer[p] = level > 0 ? 1 : 0;
-    changed = set_near(p, i, level == 2) || changed;
+    changed = set_near(p, ii, level == 2) || changed;
   }
   return changed;
 }
@@ -619,22 +609,12 @@ bool PairSpherocylHooke::check_row_outer(int ii)
   if (outer_row_start[ii] == outer_row_start[ii + 1]) return false;
   const int i = list->ilist[ii];
   const int *jlist = list->firstneigh[i];
-  const auto ai = axis_of(i);
   bool changed = false;
   for (int k = outer_row_start[ii]; k < outer_row_start[ii + 1]; k++) {
     const int p = outer_row_pair[k];
-    changed = set_near(p, i, segments_near(i, ai.data(), jlist[p - pair_start[ii]] & NEIGHMASK)) ||
-        changed;
+    changed = set_near(p, ii, segments_near(i, jlist[p - pair_start[ii]] & NEIGHMASK)) || changed;
   }
   return changed;
-}
-
-// the axis of rod a, from its quaternion
-std::array<double, 3> PairSpherocylHooke::axis_of(int a) const
-{
-  std::array<double, 3> axis;
-  quat_to_axis(atom->quat[a], axis.data());
-  return axis;
 }
 
 // the near pairs of row ii, in list order, into the row's own slots of near (with their
@@ -702,17 +682,14 @@ void PairSpherocylHooke::index_outer_pairs()
   }
   for (int a = 0; a < nall; a++) outer_start[a + 1] += outer_start[a];
   outer_pair.resize(outer_start[nall]);
-  outer_other.resize(outer_start[nall]);
   std::vector<int> fill(outer_start.begin(), outer_start.end() - 1);
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
       if (outer[p]) {
         const int j = firstneigh[i][p - pair_start[ii]] & NEIGHMASK;
-        outer_pair[fill[i]] = p;
-        outer_other[fill[i]++] = j;
-        outer_pair[fill[j]] = p;
-        outer_other[fill[j]++] = i;
+        outer_pair[fill[i]++] = {p, ii, j};
+        outer_pair[fill[j]++] = {p, ii, i};
       }
   }
 }
@@ -730,8 +707,6 @@ void PairSpherocylHooke::trim(TrimScope scope)
   if (scope == TRIM_NEW_LIST) {
     trim_s = trim_margin();
     trim_m = trim_outer_margin(trim_s);
-    trim_x.resize(3 * nall);
-    trim_q.resize(4 * nall);
     pair_start.assign(inum + 1, 0);
     for (int ii = 0; ii < inum; ii++) pair_start[ii + 1] = pair_start[ii] + numneigh[ilist[ii]];
     const int npairs = pair_start[inum];
@@ -740,9 +715,6 @@ void PairSpherocylHooke::trim(TrimScope scope)
     near.resize(npairs);
     near_count.assign(inum, 0);
     row_dirty.assign(inum, 0);
-    pair_ii.resize(npairs);
-    for (int ii = 0; ii < inum; ii++)
-      for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++) pair_ii[p] = ii;
     trim_hmax = 0.0;
     for (int a = 0; a < nall; a++) trim_hmax = MAX(trim_hmax, 0.5 * avec->length[a]);
     find_images();
@@ -757,12 +729,13 @@ void PairSpherocylHooke::trim(TrimScope scope)
   }
 
   if (scope != TRIM_MOVED) {
-    moved.assign(nall, 1);
+    // every rod is checked where it is now
+    take_refs();
+    moved.assign(nall, 0);
     if (scope == TRIM_OUTER_PAIRS) {
       for (int ii = 0; ii < inum; ii++)
         if (check_row_outer(ii)) collect_row(ii);
     } else {
-      take_rods_now();
       for (int ii = 0; ii < inum; ii++)
         if (check_row(ii) || scope == TRIM_NEW_LIST) collect_row(ii);
       index_outer_pairs();
@@ -774,15 +747,15 @@ void PairSpherocylHooke::trim(TrimScope scope)
     }
   } else {
     dirty_rows.clear();
-    // each moved rod checks its outer pairs with its own axis (the pairs come with the
-    // other rod: no walk through the list)
+    // the rods that moved are checked where they are now
+    for (int k = 0; k < nmoved; k++) take_ref(moved_list[k]);
+    // each checks its outer pairs (they come with the other rod: no walk through the list)
     for (int k = 0; k < nmoved; k++) {
       const int a = moved_list[k];
-      const auto aa = axis_of(a);
       for (int e = outer_start[a]; e < outer_start[a + 1]; e++) {
-        const int p = outer_pair[e], ii = pair_ii[p];
-        if (set_near(p, ilist[ii], segments_near(a, aa.data(), outer_other[e])) &&
-            !row_dirty[ii]) {
+        const OuterEntry &o = outer_pair[e];
+        const int ii = o.ii;
+        if (set_near(o.p, ii, segments_near(a, o.other)) && !row_dirty[ii]) {
           row_dirty[ii] = 1;
           dirty_rows.push_back(ii);
         }
@@ -795,22 +768,6 @@ void PairSpherocylHooke::trim(TrimScope scope)
     if (!dirty_rows.empty()) patch_near_flat();
   }
   if (scope != TRIM_MOVED) flatten_near();
-
-  if (scope != TRIM_MOVED) {
-    // every rod was checked where it is: all take their present state (the arrays are flat)
-    if (nall > 0) {
-      trim_x.assign(x[0], x[0] + 3 * nall);
-      trim_q.assign(quat[0], quat[0] + 4 * nall);
-    }
-    moved.assign(nall, 0);
-  } else {
-    for (int m = 0; m < nmoved; m++) {
-      const int a = moved_list[m];
-      for (int k = 0; k < 3; k++) trim_x[3 * a + k] = x[a][k];
-      for (int k = 0; k < 4; k++) trim_q[4 * a + k] = quat[a][k];
-      moved[a] = 0;
-    }
-  }
   refs_common = scope != TRIM_MOVED;
   refs_outer = scope == TRIM_NEW_LIST || scope == TRIM_ALL_PAIRS;
   if (refs_common) box_of(trim_box);
@@ -1046,6 +1003,15 @@ void PairSpherocylHooke::init_style()
   else neighbor->add_request(this, NeighConst::REQ_DEFAULT);
 
   dt = update->dt;
+
+  // the trimmed list keeps each rod's size from its last check: sizes may change only where
+  // the neighbor list is made again (atoms migrate), not at any step as with fix adapt
+  const auto adapt = modify->get_fix_by_style("^adapt");
+  shapes_fixed = adapt.empty();
+  if (!shapes_fixed && trim_mode == TRIM_YES)
+    error->all(FLERR, "Pair style spherocyl/hooke neigh_trim yes: fix {} (style adapt) can change "
+               "rod sizes at any step, which the trimmed list does not follow; use neigh_trim "
+               "auto (off with a fix adapt) or no", adapt.front()->id);
 
   // the history lives in one fix with a fixed ID
   // pair_match() returns the only instance for any nsub, so two differ only if there are two
@@ -1345,12 +1311,13 @@ double PairSpherocylHooke::memory_usage()
   auto bytes = [](const auto &vec) {
     return (double) vec.capacity() * sizeof(typename std::decay_t<decltype(vec)>::value_type);
   };
-  // the trimmed list: per pair keep, outer, near, pair_ii; per outer pair two entries; per
-  // rod the rest
+  // the trimmed list: per pair keep, outer, near; per outer pair two entries; per rod the
+  // rest
   const double trimmed_list = bytes(pair_start) + bytes(near_count) + bytes(near) +
       bytes(near_flat) + bytes(row_dirty) + bytes(dirty_rows) + bytes(keep) + bytes(outer) +
-      bytes(pair_ii) + bytes(outer_start) + bytes(outer_pair) + bytes(outer_other) +
-      bytes(outer_row_start) + bytes(outer_row_pair) + bytes(moved) + bytes(trim_x) +
-      bytes(trim_q) + bytes(outer_x) + bytes(outer_q) + bytes(image_of);
+      bytes(outer_start) + bytes(outer_pair) + bytes(outer_row_start) + bytes(outer_row_pair) +
+      bytes(moved) + bytes(moved_list) + bytes(trim_x) + bytes(trim_q) + bytes(outer_x) +
+      bytes(outer_q) + bytes(image_of) + bytes(images_start) + bytes(images) + bytes(refs) +
+      bytes(flat_next);
   return Pair::memory_usage() + (double) nmax_count * sizeof(double) + trimmed_list;
 }

@@ -99,6 +99,7 @@ class PairSpherocylHooke : public Pair {
   double trim_outer;       // < 0: the default outer margin (trim_outer_margin)
   double trim_s, trim_m;   // the near and outer margins now
   bool trimmed;            // this step loops over the trimmed list
+  bool shapes_fixed = true;    // no fix adapt: sizes change only at neighbor list builds
   std::vector<int> pair_start;             // per ilist index: first entry in keep, near
   std::vector<int> near_count;             // per ilist index: its near pairs, near[...]
   struct NearPair {
@@ -115,19 +116,21 @@ class PairSpherocylHooke : public Pair {
   std::vector<int> dirty_rows;
   std::vector<char> keep;                  // per pair of the neighbor list: near or not
   std::vector<char> outer;                 // per pair of the neighbor list: outer or not
-  std::vector<int> pair_ii;                // per pair: its ilist index
   std::vector<int> outer_start;            // per rod: its outer pairs, from outer_start[a] on
-  std::vector<int> outer_pair, outer_other;    // per entry: the pair and the other rod
+  struct OuterEntry {
+    int p, ii, other;    // the pair, its row (ilist index), the other rod
+  };
+  std::vector<OuterEntry> outer_pair;      // per entry
   std::vector<int> outer_row_start;        // per ilist index: first of its outer pairs in
   std::vector<int> outer_row_pair;         // outer_row_pair
-  struct alignas(64) RodNow {    // a rod now, one cache line: a check of every listed pair
+  struct alignas(64) RodRef {    // a rod at its near reference, one cache line
     double x[3], axis[3], h, r;
   };
-  std::vector<RodNow> rods_now;
-  std::vector<char> moved;                 // per owned and ghost rod: beyond its reference
+  std::vector<RodRef> refs;                // per owned and ghost rod
+  std::vector<char> moved;                 // mark_moved's marks (per owned and ghost rod)
   std::vector<int> moved_list;             // the rods marked in moved (a few of many), nmoved
   int nmoved = 0;
-  std::vector<double> trim_x, trim_q;      // each rod's near reference position and quaternion
+  std::vector<double> trim_x, trim_q;      // the near references' positions and quaternions
   std::vector<double> outer_x, outer_q;    // the outer references (common to all rods)
   std::array<double, 9> trim_box{};        // the box when the rods took a common reference
   std::array<double, 9> outer_box{};       // the box of the outer references
@@ -149,10 +152,11 @@ class PairSpherocylHooke : public Pair {
   bool trim_needed(bool list_rebuilt);
   enum TrimScope { TRIM_NEW_LIST, TRIM_ALL_PAIRS, TRIM_MOVED, TRIM_OUTER_PAIRS };
   void trim(TrimScope scope);
-  double trim_distance2(int a, const double aa[3], int b, double margin) const;
+  double trim_distance2(int a, int b, double margin) const;
   int pair_level(int a, int b) const;
-  void take_rods_now();
-  bool segments_near(int a, const double aa[3], int b) const;
+  bool segments_near(int a, int b) const;
+  void take_ref(int a);
+  void take_refs();
   double common_bound(const std::vector<double> &x0, const std::vector<double> &q0,
                       const std::array<double, 9> &box) const;
   bool outer_left(int a) const;
@@ -161,10 +165,9 @@ class PairSpherocylHooke : public Pair {
   void box_of(std::array<double, 9> &b) const;
   bool same_box(const std::array<double, 9> &b) const;
   double image_rounding() const;
-  bool set_near(int p, int i, bool is_near);
+  bool set_near(int p, int ii, bool is_near);
   bool check_row(int ii);
   bool check_row_outer(int ii);
-  std::array<double, 3> axis_of(int a) const;
   void collect_row(int ii);
   void flatten_near();    // near_flat from the rows' near pairs
   void patch_near_flat();    // near_flat again for the rows in dirty_rows

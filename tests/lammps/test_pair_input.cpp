@@ -213,3 +213,20 @@ TEST(PairInput, WriteDataRoundTrip)
   EXPECT_EQ(b.atom()->f[b.index_of(1)][1], f0);
   EXPECT_NEAR(f0, -2.5e6 * 0.001, 1e-6);
 }
+
+// the trimmed list keeps each rod's size between neighbor list builds: with a fix adapt
+// (sizes at any step) neigh_trim yes stops, naming the fix
+TEST(PairInput, TrimmedListRefusesFixAdapt)
+{
+  Lammps l;
+  base(l, "spherocyl/hooke neigh_trim yes");
+  l.cmds({"pair_coeff * * kn 2.8e6 en 0.9", "fix 1 all nve/fincham", "variable d equal 0.02",
+          "fix grow all adapt 1 atom diameter v_d mass no"});
+  const std::string err = l.error_of("run 0");
+  EXPECT_NE(err.find("neigh_trim yes: fix grow (style adapt)"), std::string::npos) << err;
+  Lammps ok;
+  base(ok, "spherocyl/hooke neigh_trim auto");
+  ok.cmds({"pair_coeff * * kn 2.8e6 en 0.9", "fix 1 all nve/fincham", "variable d equal 0.02",
+           "fix grow all adapt 1 atom diameter v_d mass no"});
+  EXPECT_EQ(ok.error_of("run 0"), "");
+}

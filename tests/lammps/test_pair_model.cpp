@@ -100,6 +100,22 @@ TEST(PairModel, TrimmedListGivesTheFullListTrajectories)
   EXPECT_EQ(trims(c, "trim_all_pairs"), 0.0);
 }
 
+// neigh_trim auto trims this gas of long rods, but not with a fix adapt, which may change the
+// rods' sizes at any step (the trimmed list keeps them from its last check)
+TEST(PairModel, TrimmedListOffWithFixAdapt)
+{
+  Lammps a, b;
+  rod_gas(a, "auto", 300, 0.09, 0.5);
+  b.cmd("variable d equal 0.01");    // the diameter the rods have
+  rod_gas(b, "auto", 300, 0.09, 0.5, 0.01, "30 -20 40", "3e21",
+          "fix grow all adapt 1 atom diameter v_d mass no");
+  EXPECT_GT(trims(a, "trim_new_list"), 0.0);
+  EXPECT_EQ(trims(b, "trim_new_list"), 0.0);
+  EXPECT_EQ(trims(b, "trim_moved") + trims(b, "trim_all_pairs") + trims(b, "trim_outer_pairs"),
+            0.0);
+  expect_same_trajectories(a, b, 300);
+}
+
 // dense tumbling long rods (ends at 20 m/s) and a narrow outer margin: the rods that moved
 // are checked one by one, and some leave their outer reference before the neighbor list is
 // made again, so that all listed pairs are checked again
