@@ -178,11 +178,15 @@ int AtomVecSpherocyl::pack_reverse(int n, int first, double *buf)
   return 6 * n;
 }
 
+// a ghost without contacts sends zeros: its owned atom's rows are not touched (most ghosts
+// of a dilute gas; adding +0.0 changes no sum that started from the cleared +0.0)
 void AtomVecSpherocyl::unpack_reverse(int n, int *list, double *buf)
 {
   double *fa = atom->f[0], *ta = atom->torque[0];
   const double *b = buf;
   for (int i = 0; i < n; i++, b += 6) {
+    if (b[0] == 0.0 && b[1] == 0.0 && b[2] == 0.0 && b[3] == 0.0 && b[4] == 0.0 && b[5] == 0.0)
+      continue;
     const int j = list[i];
     for (int k = 0; k < 3; k++) fa[3 * j + k] += b[k];
     for (int k = 0; k < 3; k++) ta[3 * j + k] += b[3 + k];
