@@ -47,8 +47,14 @@ CASES = {
     # long rods do not fit the lattice of gas.py: spherocyl/create places them in the input
     "packed3": ("rods xi=3, packing 0.1", "in.spherocyl_packed", None, 3.0, {"phi": 0.1}),
     "packed20": ("rods xi=20, packing 0.1", "in.spherocyl_packed", None, 20.0, {"phi": 0.1}),
+    # the same with the input's own skin of 9 mm (about 2 r at xi = 20, r at xi = 3): the long
+    # rods' neighbor list is made again a third as often
+    "packed3w": ("rods xi=3, packing 0.1, 9 mm skin", "in.spherocyl_packed", None, 3.0,
+                 {"phi": 0.1, "skin": 0.009}),
+    "packed20w": ("rods xi=20, packing 0.1, 9 mm skin", "in.spherocyl_packed", None, 20.0,
+                  {"phi": 0.1, "skin": 0.009}),
 }
-PACKED = ("packed3", "packed20")
+PACKED = ("packed3", "packed20", "packed3w", "packed20w")
 MPI_STEPS = 0.3   # 2-rank runs are shorter: they are slow whenever the 2 cores are shared
 REFS = ("granular", "hookehist")
 SPHERES = ("rod1", "granular", "hookehist")    # l = 0: Haff's law applies
@@ -368,6 +374,7 @@ def targets(summ):
     row("Pair per rod-step, l=0, vs LAMMPS granular Pair per sphere-step",
         ("rod1", "pair"), (g, "pair"), 1.2)
     row("rods xi=20 vs xi=3 per rod-step, packing 0.1", ("packed20",), ("packed3",), 3.0)
+    row("the same, 9 mm skin", ("packed20w",), ("packed3w",), 3.0)
     if get("rod3") and get("body3"):
         x = get("rod3")["pss"][0] / get("body3")["pss"][0]
         rows.append(["particle-steps/s, rods xi=3 over LAMMPS BODY rods xi=3", f"{x:.1f}x", "",
