@@ -40,6 +40,7 @@
 #include "output.h"
 #include "spherocyl_clones.h"
 #include "spherocyl_fincham.h"
+#include "spherocyl_guards.h"
 #include "spherocyl_inertia.h"
 #include "spherocyl_math.h"
 #include "timer.h"
@@ -250,8 +251,7 @@ void FixNVEFincham::init()
   if (domain->dimension != 3) error->all(FLERR, "Fix nve/fincham requires a 3d simulation");
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix nve/fincham does not support run_style respa");
-  // fix adapt changes radius and mass at any step, not only at neighbor list builds
-  shapes_change_any_step = !modify->get_fix_by_style("^adapt").empty();
+  shapes_change_any_step = SpherocylGuards::size_changing_fix(lmp) != nullptr;
 
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++)

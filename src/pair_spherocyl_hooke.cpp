@@ -22,6 +22,7 @@
 #include "spherocyl_atom_rod.h"
 #include "spherocyl_clones.h"
 #include "spherocyl_coeffs.h"
+#include "spherocyl_guards.h"
 #include "spherocyl_inertia.h"
 #include "tokenizer.h"
 #include "update.h"
@@ -414,7 +415,11 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
   // the owned rods are checked (with the image shift's rounding), the ghosts follow them
   const int nlocal = atom->nlocal;
   if (images_fixed && !same_box(image_box)) images_fixed = false;
-  if (static_cast<int>(moved_list.size()) < nall) moved_list.resize(nall);
+  // mark_moved's scratch marks and its list, owned and ghost rods
+  if (static_cast<int>(moved_list.size()) < nall) {
+    moved.resize(nall);
+    moved_list.resize(nall);
+  }
   int count;
   if (images_fixed) {
     count = mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
@@ -731,7 +736,6 @@ void PairSpherocylHooke::trim(TrimScope scope)
   if (scope != TRIM_MOVED) {
     // every rod is checked where it is now
     take_refs();
-    moved.assign(nall, 0);
     if (scope == TRIM_OUTER_PAIRS) {
       for (int ii = 0; ii < inum; ii++)
         if (check_row_outer(ii)) collect_row(ii);
@@ -1006,12 +1010,12 @@ void PairSpherocylHooke::init_style()
 
   // the trimmed list keeps each rod's size from its last check: sizes may change only where
   // the neighbor list is made again (atoms migrate), not at any step as with fix adapt
-  const auto adapt = modify->get_fix_by_style("^adapt");
-  shapes_fixed = adapt.empty();
-  if (!shapes_fixed && trim_mode == TRIM_YES)
-    error->all(FLERR, "Pair style spherocyl/hooke neigh_trim yes: fix {} (style adapt) can change "
+  const Fix *resizer = SpherocylGuards::size_changing_fix(lmp);
+  shapes_fixed = resizer == nullptr;
+  if (resizer && trim_mode == TRIM_YES)
+    error->all(FLERR, "Pair style spherocyl/hooke neigh_trim yes: fix {} (style {}) can change "
                "rod sizes at any step, which the trimmed list does not follow; use neigh_trim "
-               "auto (off with a fix adapt) or no", adapt.front()->id);
+               "auto (off with a fix adapt) or no", resizer->id, resizer->style);
 
   // the history lives in one fix with a fixed ID
   // pair_match() returns the only instance for any nsub, so two differ only if there are two

@@ -93,6 +93,14 @@ const Guard *find_guard(const Guard *table, int n, const std::string &base)
 
 /* ---------------------------------------------------------------------- */
 
+Fix *SpherocylGuards::size_changing_fix(LAMMPS *lmp)
+{
+  const auto adapt = lmp->modify->get_fix_by_style("^adapt");
+  return adapt.empty() ? nullptr : adapt.front();
+}
+
+/* ---------------------------------------------------------------------- */
+
 std::string SpherocylGuards::base_style(const std::string &style)
 {
   static const char *suffixes[] = {"/kk/device", "/kk/host", "/kk", "/omp",

@@ -20,6 +20,7 @@ namespace LAMMPS_NS {
 
 class LAMMPS;
 class AtomVecSpherocyl;
+class Fix;
 
 namespace SpherocylGuards {
 
@@ -28,6 +29,11 @@ namespace SpherocylGuards {
 
   // a style name without its accelerator suffix: "nve/sphere/kk/device" -> "nve/sphere"
   std::string base_style(const std::string &style);
+
+  // the first fix that can change sizes and masses at any step, not only where atoms
+  // migrate (fix adapt), or nullptr: the integrator then reads the shapes per atom and the
+  // pair style does not trim its neighbor list
+  Fix *size_changing_fix(LAMMPS *lmp);
 
   // relative tolerance of the mass check m = density * V(r, l)
   static constexpr double MASS_TOL = 1.0e-12;
