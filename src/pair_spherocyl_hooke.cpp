@@ -56,6 +56,9 @@ static constexpr double TRIM_AUTO_PAIRS = 0.15;
 // 1683 instructions per rod-step: the common outer bound is loose, and a check of every
 // listed pair came often)
 static constexpr double RECHECK_ALL_PAIRS = 4.0;
+// while all rods share a near reference, each rod's drift is found anyway when the near list
+// holds more pairs per rod than this (its cost is a few pair tests per rod)
+static constexpr double DRIFT_PER_ROD_PAIRS = 0.5;
 static constexpr double SQRT3 = 1.7320508075688772;
 // time step limits in shortest collision times: a warning above the first, an error above
 // the second (timestep_check no: a warning)
@@ -76,12 +79,14 @@ struct StoredAxis {
 };
 
 // moved[i] = 1 for the rods whose axis segment may have moved farther than half since its
-// reference (x0, q0), and their indices into list; returns how many. Flat arrays (LAMMPS
-// allocates per-atom arrays contiguously): the check of every rod every step vectorises.
+// reference (x0, q0), and their indices into list; returns how many. drift[i]: a bound of
+// that displacement. Flat arrays (LAMMPS allocates per-atom arrays contiguously):
+// the check of every rod every step vectorises.
 SPHEROCYL_CLONES int mark_moved(const double *__restrict x, const double *__restrict x0,
                                 const double *__restrict q, const double *__restrict q0,
                                 const double *__restrict length, char *__restrict moved,
-                                int *__restrict list, int n, double half)
+                                double *__restrict drift, int *__restrict list, int n,
+                                double half)
 {
   // sqrt(A) + sqrt(B) <= sqrt(2 (A + B)): rods within that bound stay (no square roots, the
   // common case); the others take the exact bound
@@ -90,7 +95,9 @@ SPHEROCYL_CLONES int mark_moved(const double *__restrict x, const double *__rest
   for (int i = 0; i < n; i++) {
     double d2, s2;
     displacement_parts(&x[3 * i], &x0[3 * i], &q[4 * i], &q0[4 * i], d2, s2);
-    const int m = 2.0 * (d2 + length[i] * length[i] * s2) > half2 ? 1 : 0;
+    const double b2 = 2.0 * (d2 + length[i] * length[i] * s2);
+    drift[i] = std::sqrt(d2) + length[i] * std::sqrt(s2);    // exact, tighter than sqrt(b2)
+    const int m = b2 > half2 ? 1 : 0;
     moved[i] = m;
     any |= m;
   }
@@ -103,6 +110,24 @@ SPHEROCYL_CLONES int mark_moved(const double *__restrict x, const double *__rest
       if (moved[i]) list[count++] = i;
     }
   return count;
+}
+
+// the squared distances of segment A (centre xa, unit axis aa, half length ha) from n segments
+// B given as a structure of arrays (segment_distance2_select: no branch, so that the loop
+// vectorises; a check of every listed pair, 124 pairs per rod at xi = 20 and packing 0.1)
+SPHEROCYL_CLONES void segment_distances2(const double *xa, const double *aa, double ha, int n,
+                                         const double *__restrict bx,
+                                         const double *__restrict by,
+                                         const double *__restrict bz,
+                                         const double *__restrict ax,
+                                         const double *__restrict ay,
+                                         const double *__restrict az,
+                                         const double *__restrict hb, double *__restrict d2)
+{
+  for (int k = 0; k < n; k++) {
+    const double xb[3] = {bx[k], by[k], bz[k]}, ab[3] = {ax[k], ay[k], az[k]};
+    d2[k] = segment_distance2_select(xa, aa, ha, xb, ab, hb[k]);
+  }
 }
 
 // the largest |a[k] - b[k]| over n values; 4 x 4 lanes at a time where the compiler has
@@ -257,8 +282,26 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
   trim_needed(rebuilt);
   int ilast = -1;
   LazyContactRod<AtomRod> ri;    // motion read at the rod's first contact
-  for_each_pair([&](int ii, int jj, int jfull) SPHEROCYL_ALWAYS_INLINE {
+  // how far rod a (owned or ghost) may have moved from its near reference (the trimmed list)
+  const double *drift_of = drift_per_rod ? drift.data() : nullptr;
+  const int *owner_of = (drift_per_rod && images_fixed) ? image_of.data() - nlocal : nullptr;
+  const auto ref_drift = [&](int a) SPHEROCYL_ALWAYS_INLINE {
+    if (!drift_of) return drift_common;
+    return drift_of[(owner_of && a >= nlocal) ? owner_of[a] : a];
+  };
+  for_each_pair([&](int ii, int jj, int jfull, float gap) SPHEROCYL_ALWAYS_INLINE {
     const int i = ilist[ii];
+    // a near pair whose gap exceeds what the two rods may have moved since: apart, as the
+    // contact kernel would find (and as it does, the spring of a pair apart is cleared)
+    if (gap > 0.0f && gap > ref_drift(i) + ref_drift(jfull & NEIGHMASK) + drift_slack) {
+      gap_skips += 1.0;
+      if (use_history) {
+        firsttouch[i][jj] = 0;
+        if (coeffs[type[i]][type[jfull & NEIGHMASK]].kt > 0.0)
+          for (int k = 0; k < SIZE_HISTORY; k++) firstshear[i][SIZE_HISTORY * jj + k] = 0.0;
+      }
+      return;
+    }
     if (i != ilast) {
       ri = LazyContactRod<AtomRod>(atom_rod(atom, length, i));
       ilast = i;
@@ -319,7 +362,7 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
    (trim_s). Each rod has a near reference (position and orientation); while every rod stays
    within s / 2 of its own (centre plus rotated ends: segment_displacement_bound), a pair
    left out cannot touch: it was farther than r_i + r_j + s between the two rods' references
-   when last checked (pair_level). The rods that moved farther check their pairs again and
+   when last checked (check_row, segments_near). The rods that moved farther check their pairs again and
    take a new reference. They check their outer pairs only, those closer than r_i + r_j + m
    (trim_m > s) at the outer references, which all rods take at a check of every listed pair:
    a rod takes a near reference only while it is within (m - s) / 2 of its outer one, so it
@@ -328,21 +371,26 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
    rods one reference; while they share a near one, one bound of all displacements
    (common_bound) replaces the per-rod check, and a short outer list (RECHECK_ALL_PAIRS)
    checks all its pairs again when that bound reaches s / 2, so that they share the next one
-   too. Checked on each proc for its own pairs, owned and ghost rods. Forces are those of the
-   full list bit for bit: the pairs left out are apart, the pairs kept keep their order.
+   too. Checked on each proc for its own pairs, owned and ghost rods. Each near pair keeps its
+   gap, the clearance between the two references when it was checked; while it exceeds what
+   the two rods may have moved since (their drifts: the common bound, or each rod's own), the
+   pair is apart and the force loop leaves it out (most near pairs of a gas: they are kept
+   within s, the contact needs 0). Forces are those of the full list bit for bit: the pairs
+   left out are apart, the pairs kept keep their order.
 ------------------------------------------------------------------------- */
 
 template <class Fn> void PairSpherocylHooke::for_each_pair(Fn fn)
 {
   const int inum = list->inum;
   if (trimmed) {
-    for (const FlatPair &e : near_flat) fn(e.ii, e.jj, e.j);
+    for (const FlatPair &e : near_flat) fn(e.ii, e.jj, e.j, e.gap);
   } else {
+    static constexpr float NO_GAP = -std::numeric_limits<float>::infinity();
     const int *ilist = list->ilist, *numneigh = list->numneigh;
     int **firstneigh = list->firstneigh;
     for (int ii = 0; ii < inum; ii++) {
       const int *jlist = firstneigh[ilist[ii]];
-      for (int jj = 0; jj < numneigh[ilist[ii]]; jj++) fn(ii, jj, jlist[jj]);
+      for (int jj = 0; jj < numneigh[ilist[ii]]; jj++) fn(ii, jj, jlist[jj], NO_GAP);
     }
   }
 }
@@ -393,7 +441,17 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
   const double half = 0.5 * trim_s;
   if (refs_common) {
     const double bound = common_bound(trim_x, trim_q, trim_box);
-    if (bound <= half) return false;
+    if (bound <= half) {
+      // a long near list: each rod's own bound, tighter than the common one, lets the force
+      // loop leave out more near pairs by their gap (trim_gap_skips)
+      if (near_flat.size() > DRIFT_PER_ROD_PAIRS * atom->nlocal) {
+        rod_drifts(std::numeric_limits<double>::infinity());
+      } else {
+        drift_per_rod = false;
+        drift_common = bound;
+      }
+      return false;
+    }
     // few outer pairs: check them all while no rod can have left its outer reference (the
     // near references are the outer ones right after a check of every listed pair)
     const double limit = RECHECK_ALL_PAIRS * list->inum;
@@ -411,31 +469,39 @@ bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
       return true;
     }
   }
+  nmoved = rod_drifts(half);
+  if (nmoved > 0) trim(TRIM_MOVED);
+  return nmoved > 0;
+}
+
+// each rod's drift from its near reference, and the rods (owned and ghost) that moved farther
+// than half into moved_list; returns how many
+int PairSpherocylHooke::rod_drifts(double half)
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   // on one proc, while the box is the neighbor list's, each ghost moves with its owned rod:
   // the owned rods are checked (with the image shift's rounding), the ghosts follow them
-  const int nlocal = atom->nlocal;
   if (images_fixed && !same_box(image_box)) images_fixed = false;
   // mark_moved's scratch marks and its list, owned and ghost rods
   if (static_cast<int>(moved_list.size()) < nall) {
     moved.resize(nall);
     moved_list.resize(nall);
+    drift.resize(nall);
   }
-  int count;
-  if (images_fixed) {
-    count = mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
-                       moved.data(), moved_list.data(), nlocal, half - image_rounding());
-    const int nowned = count;
-    for (int k = 0; k < nowned; k++) {
-      const int o = moved_list[k];
-      for (int e = images_start[o]; e < images_start[o + 1]; e++) moved_list[count++] = images[e];
-    }
-  } else {
-    count = mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
-                       moved.data(), moved_list.data(), nall, half);
+  drift_per_rod = true;
+  drift_slack = images_fixed ? 2.0 * image_rounding() : 0.0;
+  if (!images_fixed)
+    return mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
+                      moved.data(), drift.data(), moved_list.data(), nall, half);
+  int count = mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
+                         moved.data(), drift.data(), moved_list.data(), nlocal,
+                         half - image_rounding());
+  const int nowned = count;
+  for (int k = 0; k < nowned; k++) {
+    const int o = moved_list[k];
+    for (int e = images_start[o]; e < images_start[o + 1]; e++) moved_list[count++] = images[e];
   }
-  nmoved = count;
-  if (count > 0) trim(TRIM_MOVED);
-  return count > 0;
+  return count;
 }
 
 // on one proc every ghost is a periodic image of an owned rod: which one (from the tags)
@@ -540,22 +606,24 @@ SPHEROCYL_ALWAYS_INLINE inline double PairSpherocylHooke::trim_distance2(int a, 
   return segment_closest_points(A.x, A.axis, A.h, B.x, ab, B.h, pa, pb, dp);
 }
 
-// how close rods a and b are: 2 closer than r_a + r_b + trim_s (near), 1 closer than
-// r_a + r_b + trim_m (outer), 0 farther
-int PairSpherocylHooke::pair_level(int a, int b) const
+// the gap of a near pair at distance d2 of the references: a lower bound of the clearance
+// d - r_a - r_b there (the pre-filter's relative margin covers the rounding of d)
+static double near_gap(double d2, double R)
 {
-  const double d2 = trim_distance2(a, b, trim_m);
-  const double Rs = refs[a].r + refs[b].r + trim_s;
-  const double Rm = refs[a].r + refs[b].r + trim_m;
-  return d2 < Rs * Rs ? 2 : (d2 < Rm * Rm ? 1 : 0);
+  return std::sqrt(d2) - R * (1.0 + PREFILTER_MARGIN);
 }
 
-// whether rods a and b are near, for an outer pair (the pre-filter at the near margin)
-bool PairSpherocylHooke::segments_near(int a, int b) const
+// whether rods a and b are near (and their gap), for an outer pair (the pre-filter at the
+// near margin)
+bool PairSpherocylHooke::segments_near(int a, int b, double &gap) const
 {
-  const double R = refs[a].r + refs[b].r + trim_s;
-  return trim_distance2(a, b, trim_s) < R * R;
+  const double R = refs[a].r + refs[b].r;
+  const double d2 = trim_distance2(a, b, trim_s);
+  if (!(d2 < (R + trim_s) * (R + trim_s))) return false;
+  gap = near_gap(d2, R);
+  return true;
 }
+
 
 // rod a takes its present state as its near reference: for the pair tests (refs, one cache
 // line per rod, the axis from the quaternion once) and for mark_moved (trim_x, trim_q)
@@ -579,33 +647,71 @@ void PairSpherocylHooke::take_refs()
   for (int a = 0; a < nall; a++) take_ref(a);
 }
 
-// pair p (of row ii) near or not; returns true if that changed
-bool PairSpherocylHooke::set_near(int p, int ii, bool is_near)
+// pair p (of row ii) near (with its gap) or not; returns true if that or the gap changed
+bool PairSpherocylHooke::set_near(int p, int ii, bool is_near, double gap)
 {
-  if (is_near == (keep[p] != 0)) return false;
-  if (!is_near && use_history) {
+  if (is_near) {
+    // rounded down: the stored gap stays a lower bound
+    float g = static_cast<float>(gap);
+    if (static_cast<double>(g) > gap) g = std::nextafter(g, -std::numeric_limits<float>::max());
+    const bool changed = !keep[p] || g != pair_gap[p];
+    keep[p] = 1;
+    pair_gap[p] = g;
+    return changed;
+  }
+  if (!keep[p]) return false;
+  if (use_history) {
     // apart by more than the skin: no contact, no spring
     const int i = list->ilist[ii], jj = p - pair_start[ii];
     fix_history->firstflag[i][jj] = 0;
     for (int k = 0; k < SIZE_HISTORY; k++) fix_history->firstvalue[i][SIZE_HISTORY * jj + k] = 0.0;
   }
-  keep[p] = is_near ? 1 : 0;
+  keep[p] = 0;
   return true;
 }
 
-// all pairs of row ii checked again for both levels, every rod where it is now; returns
-// true if a near pair changed
-bool PairSpherocylHooke::check_row(int ii)
+// all pairs of row ii checked again for both levels, every rod where it is now: near (closer
+// than r_i + r_j + trim_s, with its gap) and outer (closer than r_i + r_j + trim_m). The other
+// rods' references are copied into a structure of arrays first, for segment_distances2. The
+// row's near pairs go to its slots of near (collect_row's work), its outer pairs to the end of
+// outer_row_pair: rows are checked in order, after outer_row_pair was cleared.
+void PairSpherocylHooke::check_row(int ii)
 {
   const int i = list->ilist[ii];
   const int *jlist = list->firstneigh[i];
-  bool changed = false;
-  for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++) {
-    const int level = pair_level(i, jlist[p - pair_start[ii]] & NEIGHMASK);
-    outer[p] = level > 0 ? 1 : 0;
-    changed = set_near(p, ii, level == 2) || changed;
+  const int p0 = pair_start[ii], n = pair_start[ii + 1] - p0;
+  if (static_cast<int>(row_scratch.size()) < ROW_FIELDS * n) row_scratch.resize(ROW_FIELDS * n);
+  double *bx = row_scratch.data(), *by = bx + n, *bz = by + n, *ax = bz + n, *ay = ax + n,
+         *az = ay + n, *hb = az + n, *rb = hb + n, *d2 = rb + n;
+  for (int k = 0; k < n; k++) {
+    const RodRef &B = refs[jlist[k] & NEIGHMASK];
+    bx[k] = B.x[0];
+    by[k] = B.x[1];
+    bz[k] = B.x[2];
+    ax[k] = B.axis[0];
+    ay[k] = B.axis[1];
+    az[k] = B.axis[2];
+    hb[k] = B.h;
+    rb[k] = B.r;
   }
-  return changed;
+  const RodRef &A = refs[i];
+  segment_distances2(A.x, A.axis, A.h, n, bx, by, bz, ax, ay, az, hb, d2);
+  int c = p0;
+  for (int k = 0; k < n; k++) {
+    // the distance less the slack of nearly parallel segments
+    const double slack = SELECT_PARALLEL_SLACK * (A.h + hb[k]);
+    const double R = A.r + rb[k], Rs = R + trim_s + slack, Rm = R + trim_m + slack;
+    const int p = p0 + k;
+    if (d2[k] < Rm * Rm) outer_row_pair.push_back(p);
+    if (d2[k] < Rs * Rs) {
+      set_near(p, ii, true, near_gap(d2[k], R) - slack);
+      near[c++] = {k, jlist[k], pair_gap[p]};
+    } else if (keep[p]) {
+      set_near(p, ii, false, 0.0);
+    }
+  }
+  near_count[ii] = c - p0;
+  outer_row_start[ii + 1] = static_cast<int>(outer_row_pair.size());
 }
 
 // the outer pairs of row ii checked again for the near level; returns true if one changed
@@ -617,7 +723,9 @@ bool PairSpherocylHooke::check_row_outer(int ii)
   bool changed = false;
   for (int k = outer_row_start[ii]; k < outer_row_start[ii + 1]; k++) {
     const int p = outer_row_pair[k];
-    changed = set_near(p, ii, segments_near(i, jlist[p - pair_start[ii]] & NEIGHMASK)) || changed;
+    double gap = 0.0;
+    const bool is_near = segments_near(i, jlist[p - pair_start[ii]] & NEIGHMASK, gap);
+    changed = set_near(p, ii, is_near, gap) || changed;
   }
   return changed;
 }
@@ -629,10 +737,7 @@ void PairSpherocylHooke::collect_row(int ii)
   const int *jlist = list->firstneigh[list->ilist[ii]];
   int c = pair_start[ii];
   for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
-    if (keep[p]) {
-      near[c].jj = p - pair_start[ii];
-      near[c++].j = jlist[p - pair_start[ii]];
-    }
+    if (keep[p]) near[c++] = {p - pair_start[ii], jlist[p - pair_start[ii]], pair_gap[p]};
   near_count[ii] = c - pair_start[ii];
 }
 
@@ -641,7 +746,7 @@ void PairSpherocylHooke::flatten_near()
   near_flat.clear();
   for (int ii = 0; ii < list->inum; ii++)
     for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++)
-      near_flat.push_back({ii, near[k].jj, near[k].j});
+      near_flat.push_back({ii, near[k].jj, near[k].j, near[k].gap});
 }
 
 // near_flat again after the rows in dirty_rows were collected again (a few rows of many):
@@ -658,15 +763,14 @@ void PairSpherocylHooke::patch_near_flat()
     while (hi != near_flat.cend() && hi->ii == ii) ++hi;
     flat_next.insert(flat_next.end(), from, lo);
     for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++)
-      flat_next.push_back({ii, near[k].jj, near[k].j});
+      flat_next.push_back({ii, near[k].jj, near[k].j, near[k].gap});
     from = hi;
   }
   flat_next.insert(flat_next.end(), from, near_flat.cend());
   near_flat.swap(flat_next);
 }
 
-// each rod's outer pairs, as i or as j (with the other rod), and each row's, from the outer
-// flags
+// each rod's outer pairs, as i or as j (with the other rod), from the rows' (check_row)
 void PairSpherocylHooke::index_outer_pairs()
 {
   const int nall = atom->nlocal + atom->nghost;
@@ -674,29 +778,26 @@ void PairSpherocylHooke::index_outer_pairs()
   const int *ilist = list->ilist;
   int **firstneigh = list->firstneigh;
   outer_start.assign(nall + 1, 0);
-  outer_row_start.assign(inum + 1, 0);
-  outer_row_pair.clear();
-  for (int ii = 0; ii < inum; ii++) {
-    for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
-      if (outer[p]) {
-        outer_row_pair.push_back(p);
-        outer_start[ilist[ii] + 1]++;
-        outer_start[(firstneigh[ilist[ii]][p - pair_start[ii]] & NEIGHMASK) + 1]++;
+  const auto for_each_outer = [&](auto fn) {
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      for (int k = outer_row_start[ii]; k < outer_row_start[ii + 1]; k++) {
+        const int p = outer_row_pair[k];
+        fn(p, ii, i, firstneigh[i][p - pair_start[ii]] & NEIGHMASK);
       }
-    outer_row_start[ii + 1] = static_cast<int>(outer_row_pair.size());
-  }
+    }
+  };
+  for_each_outer([&](int, int, int i, int j) {
+    outer_start[i + 1]++;
+    outer_start[j + 1]++;
+  });
   for (int a = 0; a < nall; a++) outer_start[a + 1] += outer_start[a];
   outer_pair.resize(outer_start[nall]);
   std::vector<int> fill(outer_start.begin(), outer_start.end() - 1);
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
-      if (outer[p]) {
-        const int j = firstneigh[i][p - pair_start[ii]] & NEIGHMASK;
-        outer_pair[fill[i]++] = {p, ii, j};
-        outer_pair[fill[j]++] = {p, ii, i};
-      }
-  }
+  for_each_outer([&](int p, int ii, int i, int j) {
+    outer_pair[fill[i]++] = {p, ii, j};
+    outer_pair[fill[j]++] = {p, ii, i};
+  });
 }
 
 // a new neighbor list (index every pair), every listed pair again (both levels, new outer
@@ -716,7 +817,7 @@ void PairSpherocylHooke::trim(TrimScope scope)
     for (int ii = 0; ii < inum; ii++) pair_start[ii + 1] = pair_start[ii] + numneigh[ilist[ii]];
     const int npairs = pair_start[inum];
     keep.assign(npairs, 0);
-    outer.assign(npairs, 0);
+    pair_gap.assign(npairs, 0.0f);
     near.resize(npairs);
     near_count.assign(inum, 0);
     row_dirty.assign(inum, 0);
@@ -740,8 +841,9 @@ void PairSpherocylHooke::trim(TrimScope scope)
       for (int ii = 0; ii < inum; ii++)
         if (check_row_outer(ii)) collect_row(ii);
     } else {
-      for (int ii = 0; ii < inum; ii++)
-        if (check_row(ii) || scope == TRIM_NEW_LIST) collect_row(ii);
+      outer_row_start.assign(inum + 1, 0);
+      outer_row_pair.clear();
+      for (int ii = 0; ii < inum; ii++) check_row(ii);
       index_outer_pairs();
       if (nall > 0) {
         outer_x.assign(x[0], x[0] + 3 * nall);
@@ -752,14 +854,19 @@ void PairSpherocylHooke::trim(TrimScope scope)
   } else {
     dirty_rows.clear();
     // the rods that moved are checked where they are now
-    for (int k = 0; k < nmoved; k++) take_ref(moved_list[k]);
+    for (int k = 0; k < nmoved; k++) {
+      take_ref(moved_list[k]);
+      drift[moved_list[k]] = 0.0;
+    }
     // each checks its outer pairs (they come with the other rod: no walk through the list)
     for (int k = 0; k < nmoved; k++) {
       const int a = moved_list[k];
       for (int e = outer_start[a]; e < outer_start[a + 1]; e++) {
         const OuterEntry &o = outer_pair[e];
         const int ii = o.ii;
-        if (set_near(o.p, ii, segments_near(a, o.other)) && !row_dirty[ii]) {
+        double gap = 0.0;
+        const bool is_near = segments_near(a, o.other, gap);
+        if (set_near(o.p, ii, is_near, gap) && !row_dirty[ii]) {
           row_dirty[ii] = 1;
           dirty_rows.push_back(ii);
         }
@@ -771,7 +878,12 @@ void PairSpherocylHooke::trim(TrimScope scope)
     }
     if (!dirty_rows.empty()) patch_near_flat();
   }
-  if (scope != TRIM_MOVED) flatten_near();
+  if (scope != TRIM_MOVED) {
+    flatten_near();
+    // every rod is at its reference
+    drift_per_rod = false;
+    drift_common = 0.0;
+  }
   refs_common = scope != TRIM_MOVED;
   refs_outer = scope == TRIM_NEW_LIST || scope == TRIM_ALL_PAIRS;
   if (refs_common) box_of(trim_box);
@@ -787,6 +899,7 @@ void *PairSpherocylHooke::extract(const char *str, int &dim)
   if (strcmp(str, "trim_all_pairs") == 0) return &trim_count[TRIM_ALL_PAIRS];
   if (strcmp(str, "trim_moved") == 0) return &trim_count[TRIM_MOVED];
   if (strcmp(str, "trim_outer_pairs") == 0) return &trim_count[TRIM_OUTER_PAIRS];
+  if (strcmp(str, "trim_gap_skips") == 0) return &gap_skips;
   return nullptr;
 }
 
@@ -1315,13 +1428,13 @@ double PairSpherocylHooke::memory_usage()
   auto bytes = [](const auto &vec) {
     return (double) vec.capacity() * sizeof(typename std::decay_t<decltype(vec)>::value_type);
   };
-  // the trimmed list: per pair keep, outer, near; per outer pair two entries; per rod the
+  // the trimmed list: per pair keep, gap, near; per outer pair two entries; per rod the
   // rest
   const double trimmed_list = bytes(pair_start) + bytes(near_count) + bytes(near) +
-      bytes(near_flat) + bytes(row_dirty) + bytes(dirty_rows) + bytes(keep) + bytes(outer) +
+      bytes(near_flat) + bytes(row_dirty) + bytes(dirty_rows) + bytes(keep) + bytes(pair_gap) +
       bytes(outer_start) + bytes(outer_pair) + bytes(outer_row_start) + bytes(outer_row_pair) +
       bytes(moved) + bytes(moved_list) + bytes(trim_x) + bytes(trim_q) + bytes(outer_x) +
       bytes(outer_q) + bytes(image_of) + bytes(images_start) + bytes(images) + bytes(refs) +
-      bytes(flat_next);
+      bytes(flat_next) + bytes(drift) + bytes(row_scratch);
   return Pair::memory_usage() + (double) nmax_count * sizeof(double) + trimmed_list;
 }

@@ -103,19 +103,29 @@ class PairSpherocylHooke : public Pair {
   std::vector<int> pair_start;             // per ilist index: first entry in keep, near
   std::vector<int> near_count;             // per ilist index: its near pairs, near[...]
   struct NearPair {
-    int jj;    // index in the row of the neighbor list
-    int j;     // the list entry there (j and special bits)
+    int jj;       // index in the row of the neighbor list
+    int j;        // the list entry there (j and special bits)
+    float gap;    // clearance at the two rods' near references, rounded down (pair_gap)
   };
   std::vector<NearPair> near;              // row ii's near pairs from pair_start[ii] on
   struct FlatPair {
     int ii, jj, j;    // the row (ilist index) and NearPair
+    float gap;
   };
   // all near pairs in list order, what the force loop reads (most rows of a gas have none)
   std::vector<FlatPair> near_flat, flat_next;    // flat_next: patch_near_flat's buffer
   std::vector<char> row_dirty;             // per ilist index: a pair changed this step
   std::vector<int> dirty_rows;
   std::vector<char> keep;                  // per pair of the neighbor list: near or not
-  std::vector<char> outer;                 // per pair of the neighbor list: outer or not
+  std::vector<float> pair_gap;             // per pair: its near gap when last checked
+  // how far each rod may have moved from its near reference: one bound for all rods
+  // (drift_common) while they share a reference, else per rod (drift; on one proc with
+  // images_fixed the owned rods' entries serve their ghosts)
+  bool drift_per_rod = false;
+  double drift_common = 0.0;
+  std::vector<double> drift;
+  double drift_slack = 0.0;                // the image shift's rounding, per pair
+  double gap_skips = 0.0;                  // near pairs the force loop left out by their gap
   std::vector<int> outer_start;            // per rod: its outer pairs, from outer_start[a] on
   struct OuterEntry {
     int p, ii, other;    // the pair, its row (ilist index), the other rod
@@ -127,6 +137,8 @@ class PairSpherocylHooke : public Pair {
     double x[3], axis[3], h, r;
   };
   std::vector<RodRef> refs;                // per owned and ghost rod
+  static constexpr int ROW_FIELDS = 9;     // check_row's arrays per pair (other rod, d^2)
+  std::vector<double> row_scratch;
   std::vector<char> moved;                 // mark_moved's marks (per owned and ghost rod)
   std::vector<int> moved_list;             // the rods marked in moved (a few of many), nmoved
   int nmoved = 0;
@@ -150,11 +162,11 @@ class PairSpherocylHooke : public Pair {
 
   void allocate();
   bool trim_needed(bool list_rebuilt);
+  int rod_drifts(double half);
   enum TrimScope { TRIM_NEW_LIST, TRIM_ALL_PAIRS, TRIM_MOVED, TRIM_OUTER_PAIRS };
   void trim(TrimScope scope);
   double trim_distance2(int a, int b, double margin) const;
-  int pair_level(int a, int b) const;
-  bool segments_near(int a, int b) const;
+  bool segments_near(int a, int b, double &gap) const;
   void take_ref(int a);
   void take_refs();
   double common_bound(const std::vector<double> &x0, const std::vector<double> &q0,
@@ -165,8 +177,8 @@ class PairSpherocylHooke : public Pair {
   void box_of(std::array<double, 9> &b) const;
   bool same_box(const std::array<double, 9> &b) const;
   double image_rounding() const;
-  bool set_near(int p, int ii, bool is_near);
-  bool check_row(int ii);
+  bool set_near(int p, int ii, bool is_near, double gap);
+  void check_row(int ii);
   bool check_row_outer(int ii);
   void collect_row(int ii);
   void flatten_near();    // near_flat from the rows' near pairs

@@ -83,6 +83,47 @@ SPHEROCYL_INLINE double segment_closest_points(const double xi[3], const double 
   return dot3(dp, dp);
 }
 
+// |v| clamped to h by two selects that do not depend on each other's compare, so that loops
+// over many pairs if-convert and vectorise (clamp_abs nests them)
+SPHEROCYL_INLINE double clamp_abs_select(double v, double h)
+{
+  const double lo = v < -h ? -h : v;
+  return lo > h ? h : lo;
+}
+
+// How far the closest points of segment_distance2_select can be from the true ones, relative to
+// h_i + h_j: below the parallel threshold they start from any point of segment i
+// (2 sin(angle) (h_i + h_j) at most, taken twice).
+static constexpr double SELECT_PARALLEL_SLACK = 4.0e-7;
+
+// The squared distance of two segments with no branch, for loops over many pairs that
+// vectorise (the trimmed list's check of every listed pair). The points are those of
+// segment_closest_params in general position, except that s is always solved again from the
+// clamped t (where t was not clamped, that is the s found, up to rounding). Below the parallel
+// threshold the start is a point of segment i (the unconstrained formula over PARALLEL_SIN2,
+// clamped): for parallel segments, clamping t for it and then s for that t gives their
+// closest points too (the overlap of the projections, or the ends that face each other), for
+// nearly parallel ones points within SELECT_PARALLEL_SLACK (h_i + h_j) of the distance.
+// Zero-length segments clamp to their centre. The result is the distance of two points of
+// the segments: never below the true one (up to rounding).
+SPHEROCYL_INLINE double segment_distance2_select(const double xi[3], const double ai[3],
+                                                 double hi, const double xj[3],
+                                                 const double aj[3], double hj)
+{
+  const double w[3] = {xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]};
+  const double b = dot3(ai, aj), d = dot3(ai, w), e = dot3(aj, w);
+  double c[3];
+  cross3(ai, aj, c);
+  const double denom = dot3(c, c);
+  const double s0 = clamp_abs_select((b * e - d) / (denom > PARALLEL_SIN2 ? denom : PARALLEL_SIN2),
+                                     hi);
+  const double t = clamp_abs_select(e + s0 * b, hj);
+  const double s = clamp_abs_select(b * t - d, hi);
+  const double dp[3] = {w[0] + s * ai[0] - t * aj[0], w[1] + s * ai[1] - t * aj[1],
+                        w[2] + s * ai[2] - t * aj[2]};
+  return dot3(dp, dp);
+}
+
 }    // namespace SpherocylKernel
 
 #endif

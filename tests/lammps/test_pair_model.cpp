@@ -98,6 +98,11 @@ TEST(PairModel, TrimmedListGivesTheFullListTrajectories)
   EXPECT_GT(trims(b, "trim_outer_pairs"), 10.0);
   EXPECT_GT(trims(c, "trim_moved"), 10.0);
   EXPECT_EQ(trims(c, "trim_all_pairs"), 0.0);
+  // near pairs left out of the force loop by their gap: with the common bound (b) and the
+  // rods' own (c)
+  EXPECT_GT(trims(b, "trim_gap_skips"), 1000.0);
+  EXPECT_GT(trims(c, "trim_gap_skips"), 1000.0);
+  EXPECT_EQ(trims(a, "trim_gap_skips"), 0.0);
 }
 
 // neigh_trim auto trims this gas of long rods, but not with a fix adapt, which may change the
@@ -127,6 +132,7 @@ TEST(PairModel, TrimmedListRemadeWhenARodLeavesItsOuterReference)
   expect_same_trajectories(a, b, 300);
   EXPECT_GT(trims(b, "trim_moved"), 10.0);
   EXPECT_GT(trims(b, "trim_all_pairs"), 10.0);
+  EXPECT_GT(trims(b, "trim_gap_skips"), 1000.0);
 }
 
 TEST(PairModel, TrimmedListOfFewPairsRechecksThemAll)
@@ -162,6 +168,7 @@ TEST(PairModel, TrimmedListUnderABoxThatDeforms)
   expect_same_trajectories(a, c, 250);
   EXPECT_GT(trims(b, "trim_all_pairs") + trims(b, "trim_outer_pairs"), 10.0);
   EXPECT_GT(trims(c, "trim_moved"), 10.0);
+  EXPECT_GT(trims(c, "trim_gap_skips"), 1000.0);
 }
 
 // A pair is left out of the trimmed list when a rod that moved checks it while the other rod
@@ -212,6 +219,54 @@ TEST(PairModel, TrimmedListSeesARodThatSwingsBack)
         EXPECT_EQ(s.v[k], sb.at(tag).v[k]) << "gap " << gap << " rod " << tag;
       }
     EXPECT_GT(trims(b, "trim_moved"), 5.0);
+  }
+}
+
+// A near pair that the force loop leaves out by its gap is apart, and its contact history
+// goes as the kernel's would: rod 2 presses into the standing rod 1 (steps 100-150), leaps
+// 4 mm back in one step (step 200: it takes a new near reference 3.5 mm from rod 1, and the
+// pair is left out by its gap) and straight back into contact (step 201). That is a second
+// collision, and with friction a fresh spring: the same onsets and forces as the full list,
+// with rod 2 alone (the common bound) and with eight standing rods and a wide outer margin
+// (each rod's own bound). Rod 1 is heavy (it moves by microns) and free: its motion shows the
+// forces.
+TEST(PairModel, TrimmedListGapLeavesOutAPairThatJustParted)
+{
+  for (const bool many : {false, true}) {
+    auto run = [&](Lammps &l, const char *trim) {
+      std::vector<RodSpec> rods = {
+          {1, 0.01, 0.1, 2.6e6, {0, 0, 0}, {0, 1, 0}, {0, 0, 0}, {0, 0, 0}},
+          {1, 0.01, 0.1, 2600, {-0.011, 0, 0}, {0, 0, 1}, {0, 0, 0}, {0, 0, 0}}};
+      if (many)
+        for (const double z : {-0.24, -0.12, 0.12, 0.24})
+          for (const double x : {-0.3, 0.3})
+            rods.push_back({1, 0.01, 0.1, 2600, {x, 0, z}, {0, 1, 0}, {0, 0, 0}, {0, 0, 0}});
+      setup_rods(l, rods,
+                 std::string("spherocyl/hooke neigh_trim ") + trim + " trim_skin 0.004" +
+                     (many ? " trim_outer 1" : ""),
+                 {"* * kn 2e5 en 0.8 kt 6e4 gammat 1 mu 0.4"}, -0.5, 0.5);
+      l.cmds({"neighbor 0.02 bin", "group a id 1", "group b id 2", "fix 1 a nve/fincham",
+              "variable zero equal 0",
+              "variable dx equal \"0.0015*((step-100)/50)*(step>=100)*(step<150) + "
+              "0.0015*(step>=150)*(step<200) - 0.0025*(step==200) + 0.0015*(step>200)\"",
+              "variable vz equal \"0.2*(step>=100)\"",
+              "fix w b move variable v_dx NULL NULL v_zero NULL v_vz", "timestep 1e-5",
+              "compute cc all contacts/spherocyl", "thermo_style custom step c_cc[2]",
+              "run 260"});
+    };
+    Lammps a, b;
+    run(a, "no");
+    run(b, "yes");
+    EXPECT_EQ(a.thermo("c_cc[2]"), 2.0) << many;
+    EXPECT_EQ(b.thermo("c_cc[2]"), 2.0) << many;
+    EXPECT_GT(trims(b, "trim_gap_skips"), 0.0) << many;
+    const auto sa = snapshot(a), sb = snapshot(b);
+    for (const auto &[tag, s] : sa)
+      for (int k = 0; k < 3; k++) {
+        EXPECT_EQ(s.x[k], sb.at(tag).x[k]) << many << " rod " << tag;
+        EXPECT_EQ(s.v[k], sb.at(tag).v[k]) << many << " rod " << tag;
+        EXPECT_EQ(s.omega[k], sb.at(tag).omega[k]) << many << " rod " << tag;
+      }
   }
 }
 

@@ -240,3 +240,69 @@ TEST(Segment, NearlyParallelIsContinuous)
     EXPECT_NEAR(d, 0.2, 1.0 * ang + 2e-12) << ang;
   }
 }
+
+// The branch-free distance of the trimmed list's row check: the distance of two points of the
+// segments (never below the exact distance), equal to the closest points' distance in general
+// position, within SELECT_PARALLEL_SLACK (h_i + h_j) of it for (nearly) parallel segments, and
+// exact for zero-length ones. Random pairs as above, with every kind of degenerate pair.
+TEST(Segment, SelectDistanceMatchesClosestPoints)
+{
+  std::mt19937_64 rng(777);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), uh(0.0, 1.0);
+  int parallel_pairs = 0, general_pairs = 0;
+  for (int m = 0; m < 20000; m++) {
+    Seg i{}, j{};
+    for (int k = 0; k < 3; k++) {
+      i.x[k] = 0.3 * u(rng);
+      j.x[k] = u(rng);
+    }
+    random_unit(rng, i.a);
+    random_unit(rng, j.a);
+    i.h = uh(rng);
+    j.h = uh(rng);
+    if (m % 10 == 3) j.h = 0.0;
+    if (m % 13 == 4) i.h = 0.0;
+    if (m % 7 == 2) {
+      // nearly parallel, down to far below the threshold
+      double p[3];
+      random_unit(rng, p);
+      const double eps = std::pow(10.0, -3.0 - 10.0 * uh(rng));
+      for (int k = 0; k < 3; k++) j.a[k] = i.a[k] + eps * p[k];
+      const double nn = std::sqrt(dot3(j.a, j.a));
+      for (int k = 0; k < 3; k++) j.a[k] /= nn;
+    }
+    if (m % 11 == 5)
+      for (int k = 0; k < 3; k++) j.a[k] = (m % 2 ? 1.0 : -1.0) * i.a[k];
+    // collinear: j on i's axis
+    if (m % 17 == 6)
+      for (int k = 0; k < 3; k++) j.x[k] = i.x[k] + 2.0 * u(rng) * i.a[k];
+    const double dsel = std::sqrt(segment_distance2_select(i.x, i.a, i.h, j.x, j.a, j.h));
+    const double dker = kernel_distance(i, j);
+    double c[3];
+    cross3(i.a, j.a, c);
+    const bool parallel = dot3(c, c) <= PARALLEL_SIN2 && i.h > 0.0 && j.h > 0.0;
+    // the kernel's parallel rule is itself within 2 sin(angle) (h_i + h_j) of the distance
+    const double slack = parallel ? SELECT_PARALLEL_SLACK * (i.h + j.h) : 0.0;
+    ASSERT_GE(dsel, dker - slack - 1e-14) << "pair " << m;
+    ASSERT_LE(dsel, dker + slack + 1e-14) << "pair " << m;
+    if (parallel) parallel_pairs++;
+    else general_pairs++;
+  }
+  EXPECT_GT(parallel_pairs, 1000);
+  EXPECT_GT(general_pairs, 10000);
+}
+
+// exactly parallel and collinear segments: the select distance is exact (overlap, facing ends)
+TEST(Segment, SelectDistanceOfParallelSegments)
+{
+  const Seg i = make(0, 0, 0, 1, 0, 0, 1.0);
+  const Seg beside = make(0.5, 0.2, 0.0, 1, 0, 0, 1.0);     // overlap: 0.2 apart
+  const Seg facing = make(3.0, 0.0, 0.0, -1, 0, 0, 0.5);    // collinear: ends 1.5 apart
+  const Seg offset = make(-2.5, 0.3, 0.4, 1, 0, 0, 0.5);    // ends 1.0 along, 0.5 across
+  EXPECT_NEAR(std::sqrt(segment_distance2_select(i.x, i.a, i.h, beside.x, beside.a, beside.h)),
+              0.2, 1e-15);
+  EXPECT_NEAR(std::sqrt(segment_distance2_select(i.x, i.a, i.h, facing.x, facing.a, facing.h)),
+              1.5, 1e-15);
+  EXPECT_NEAR(std::sqrt(segment_distance2_select(i.x, i.a, i.h, offset.x, offset.a, offset.h)),
+              std::sqrt(1.25), 1e-15);
+}
