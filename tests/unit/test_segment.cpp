@@ -67,6 +67,33 @@ Seg make(double x, double y, double z, double ax, double ay, double az, double h
   return g;
 }
 
+// Pair m of a random sequence: i centred at the origin, j within the unit cube, random axes and
+// half lengths up to 1; every 10th pair j is a sphere, every 7th nearly parallel to i (angles
+// down to 10^(-2 - decades)), every 11th parallel or anti-parallel.
+void random_pair(std::mt19937_64 &rng, int m, double decades, Seg &i, Seg &j)
+{
+  std::uniform_real_distribution<double> u(-1.0, 1.0), uh(0.0, 1.0);
+  for (int k = 0; k < 3; k++) {
+    i.x[k] = 0.0;
+    j.x[k] = u(rng);
+  }
+  random_unit(rng, i.a);
+  random_unit(rng, j.a);
+  i.h = uh(rng);
+  j.h = uh(rng);
+  if (m % 10 == 3) j.h = 0.0;
+  if (m % 7 == 2) {
+    double p[3];
+    random_unit(rng, p);
+    const double eps = std::pow(10.0, -2.0 - decades * uh(rng));
+    for (int k = 0; k < 3; k++) j.a[k] = i.a[k] + eps * p[k];
+    const double nn = std::sqrt(dot3(j.a, j.a));
+    for (int k = 0; k < 3; k++) j.a[k] /= nn;
+  }
+  if (m % 11 == 5)
+    for (int k = 0; k < 3; k++) j.a[k] = (m % 2 ? 1.0 : -1.0) * i.a[k];
+}
+
 }    // namespace
 
 // Thousands of random pairs: the kernel is never farther than any sample, and the densest
@@ -74,31 +101,11 @@ Seg make(double x, double y, double z, double ax, double ay, double az, double h
 TEST(Segment, RandomPairsAgainstBruteForce)
 {
   std::mt19937_64 rng(12345);
-  std::uniform_real_distribution<double> u(-1.0, 1.0), uh(0.0, 1.0);
   const int npairs = 3000, n = 201;
   int nonzero_length_pairs = 0;
   for (int m = 0; m < npairs; m++) {
     Seg i{}, j{};
-    for (int k = 0; k < 3; k++) {
-      i.x[k] = 0.0;
-      j.x[k] = u(rng);
-    }
-    random_unit(rng, i.a);
-    random_unit(rng, j.a);
-    i.h = uh(rng);
-    j.h = uh(rng);
-    // every 10th pair: a sphere; every 7th: nearly parallel; every 11th: parallel
-    if (m % 10 == 3) j.h = 0.0;
-    if (m % 7 == 2) {
-      double p[3];
-      random_unit(rng, p);
-      const double eps = std::pow(10.0, -2.0 - 8.0 * uh(rng));
-      for (int k = 0; k < 3; k++) j.a[k] = i.a[k] + eps * p[k];
-      const double nn = std::sqrt(dot3(j.a, j.a));
-      for (int k = 0; k < 3; k++) j.a[k] /= nn;
-    }
-    if (m % 11 == 5)
-      for (int k = 0; k < 3; k++) j.a[k] = (m % 2 ? 1.0 : -1.0) * i.a[k];
+    random_pair(rng, m, 8.0, i, j);
     if (i.h > 0 && j.h > 0) nonzero_length_pairs++;
 
     double s, t;
@@ -248,34 +255,20 @@ TEST(Segment, NearlyParallelIsContinuous)
 TEST(Segment, SelectDistanceMatchesClosestPoints)
 {
   std::mt19937_64 rng(777);
-  std::uniform_real_distribution<double> u(-1.0, 1.0), uh(0.0, 1.0);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
   int parallel_pairs = 0, general_pairs = 0;
   for (int m = 0; m < 20000; m++) {
     Seg i{}, j{};
-    for (int k = 0; k < 3; k++) {
-      i.x[k] = 0.3 * u(rng);
-      j.x[k] = u(rng);
-    }
-    random_unit(rng, i.a);
-    random_unit(rng, j.a);
-    i.h = uh(rng);
-    j.h = uh(rng);
-    if (m % 10 == 3) j.h = 0.0;
+    random_pair(rng, m, 10.0, i, j);
+    // more kinds: i a sphere, j on the axis of i (collinear); both off the origin
     if (m % 13 == 4) i.h = 0.0;
-    if (m % 7 == 2) {
-      // nearly parallel, down to far below the threshold
-      double p[3];
-      random_unit(rng, p);
-      const double eps = std::pow(10.0, -3.0 - 10.0 * uh(rng));
-      for (int k = 0; k < 3; k++) j.a[k] = i.a[k] + eps * p[k];
-      const double nn = std::sqrt(dot3(j.a, j.a));
-      for (int k = 0; k < 3; k++) j.a[k] /= nn;
-    }
-    if (m % 11 == 5)
-      for (int k = 0; k < 3; k++) j.a[k] = (m % 2 ? 1.0 : -1.0) * i.a[k];
-    // collinear: j on i's axis
     if (m % 17 == 6)
-      for (int k = 0; k < 3; k++) j.x[k] = i.x[k] + 2.0 * u(rng) * i.a[k];
+      for (int k = 0; k < 3; k++) j.x[k] = 2.0 * u(rng) * i.a[k];
+    for (int k = 0; k < 3; k++) {
+      const double shift = 0.3 * u(rng);
+      i.x[k] += shift;
+      j.x[k] += shift;
+    }
     const double dsel = std::sqrt(segment_distance2_select(i.x, i.a, i.h, j.x, j.a, j.h));
     const double dker = kernel_distance(i, j);
     double c[3];
