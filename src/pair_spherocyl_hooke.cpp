@@ -362,8 +362,8 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
    (trim_s). Each rod has a near reference (position and orientation); while every rod stays
    within s / 2 of its own (centre plus rotated ends: segment_displacement_bound), a pair
    left out cannot touch: it was farther than r_i + r_j + s between the two rods' references
-   when last checked (check_row, segments_near). The rods that moved farther check their pairs again and
-   take a new reference. They check their outer pairs only, those closer than r_i + r_j + m
+   when last checked (check_row, segments_near). The rods that moved farther check their
+   pairs again and take a new reference. They check their outer pairs only, those closer than r_i + r_j + m
    (trim_m > s) at the outer references, which all rods take at a check of every listed pair:
    a rod takes a near reference only while it is within (m - s) / 2 of its outer one, so it
    stays within m / 2 of it, and a pair outside stays apart. A rod beyond that makes all

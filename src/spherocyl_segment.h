@@ -115,8 +115,8 @@ SPHEROCYL_INLINE double segment_distance2_select(const double xi[3], const doubl
   double c[3];
   cross3(ai, aj, c);
   const double denom = dot3(c, c);
-  const double s0 = clamp_abs_select((b * e - d) / (denom > PARALLEL_SIN2 ? denom : PARALLEL_SIN2),
-                                     hi);
+  const double general_denom = denom > PARALLEL_SIN2 ? denom : PARALLEL_SIN2;
+  const double s0 = clamp_abs_select((b * e - d) / general_denom, hi);
   const double t = clamp_abs_select(e + s0 * b, hj);
   const double s = clamp_abs_select(b * t - d, hi);
   const double dp[3] = {w[0] + s * ai[0] - t * aj[0], w[1] + s * ai[1] - t * aj[1],
