@@ -78,37 +78,25 @@ struct StoredAxis {
   }
 };
 
-// moved[i] = 1 for the rods whose axis segment may have moved farther than half since its
-// reference (x0, q0), and their indices into list; returns how many. drift[i]: a bound of
-// that displacement. Flat arrays (LAMMPS allocates per-atom arrays contiguously):
-// the check of every rod every step vectorises.
+// drift[i]: how far the axis segment of rod i may have moved since its reference (x0, q0),
+// segment_displacement_bound; the rods that moved farther than half go into list, in order,
+// and their number is returned. Flat arrays (LAMMPS allocates per-atom arrays contiguously):
+// the pass over every rod every step vectorises.
 SPHEROCYL_CLONES int mark_moved(const double *__restrict x, const double *__restrict x0,
                                 const double *__restrict q, const double *__restrict q0,
-                                const double *__restrict length, char *__restrict moved,
-                                double *__restrict drift, int *__restrict list, int n,
-                                double half)
+                                const double *__restrict length, double *__restrict drift,
+                                int *__restrict list, int n, double half)
 {
-  // sqrt(A) + sqrt(B) <= sqrt(2 (A + B)): rods within that bound stay (no square roots, the
-  // common case); the others take the exact bound
-  const double half2 = half * half;
   int any = 0;
   for (int i = 0; i < n; i++) {
-    double d2, s2;
-    displacement_parts(&x[3 * i], &x0[3 * i], &q[4 * i], &q0[4 * i], d2, s2);
-    const double b2 = 2.0 * (d2 + length[i] * length[i] * s2);
-    drift[i] = std::sqrt(d2) + length[i] * std::sqrt(s2);    // exact, tighter than sqrt(b2)
-    const int m = b2 > half2 ? 1 : 0;
-    moved[i] = m;
-    any |= m;
+    drift[i] = segment_displacement_bound(&x[3 * i], &x0[3 * i], &q[4 * i], &q0[4 * i],
+                                          0.5 * length[i]);
+    any |= drift[i] > half ? 1 : 0;
   }
   if (!any) return 0;
   int count = 0;
   for (int i = 0; i < n; i++)
-    if (moved[i]) {
-      moved[i] = segment_displacement_bound(&x[3 * i], &x0[3 * i], &q[4 * i], &q0[4 * i],
-                                            0.5 * length[i]) > half ? 1 : 0;
-      if (moved[i]) list[count++] = i;
-    }
+    if (drift[i] > half) list[count++] = i;
   return count;
 }
 
@@ -282,12 +270,15 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
   trim_needed(rebuilt);
   int ilast = -1;
   LazyContactRod<AtomRod> ri;    // motion read at the rod's first contact
-  // how far rod a (owned or ghost) may have moved from its near reference (the trimmed list)
+  // how far rod a (owned or ghost) may have moved from its near reference (the trimmed list);
+  // on one proc a ghost takes its owned rod's drift, plus the rounding of the image shift
+  // (twice: the shift at the reference and now)
   const double *drift_of = drift_per_rod ? drift.data() : nullptr;
-  const int *owner_of = (drift_per_rod && images_fixed) ? image_of.data() - nlocal : nullptr;
+  const int *owner_of = (drift_per_rod && images_fixed) ? image_of.data() : nullptr;
+  const double drift_slack = owner_of ? 2.0 * image_rounding() : 0.0;
   const auto ref_drift = [&](int a) SPHEROCYL_ALWAYS_INLINE {
     if (!drift_of) return drift_common;
-    return drift_of[(owner_of && a >= nlocal) ? owner_of[a] : a];
+    return drift_of[(owner_of && a >= nlocal) ? owner_of[a - nlocal] : a];
   };
   for_each_pair([&](int ii, int jj, int jfull, float gap) SPHEROCYL_ALWAYS_INLINE {
     const int i = ilist[ii];
@@ -363,12 +354,12 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
    within s / 2 of its own (centre plus rotated ends: segment_displacement_bound), a pair
    left out cannot touch: it was farther than r_i + r_j + s between the two rods' references
    when last checked (check_row, segments_near). The rods that moved farther check their
-   pairs again and take a new reference. They check their outer pairs only, those closer than r_i + r_j + m
-   (trim_m > s) at the outer references, which all rods take at a check of every listed pair:
-   a rod takes a near reference only while it is within (m - s) / 2 of its outer one, so it
-   stays within m / 2 of it, and a pair outside stays apart. A rod beyond that makes all
-   listed pairs be checked again. The neighbor list's rebuild checks all pairs and gives all
-   rods one reference; while they share a near one, one bound of all displacements
+   pairs again and take a new reference. They check their outer pairs only, those closer than
+   r_i + r_j + m (trim_m > s) at the outer references, which all rods take at a check of every
+   listed pair: a rod takes a near reference only while it is within (m - s) / 2 of its outer
+   one, so it stays within m / 2 of it, and a pair outside stays apart. A rod beyond that
+   makes all listed pairs be checked again. The neighbor list's rebuild checks all pairs and
+   gives all rods one reference; while they share a near one, one bound of all displacements
    (common_bound) replaces the per-rod check, and a short outer list (RECHECK_ALL_PAIRS)
    checks all its pairs again when that bound reaches s / 2, so that they share the next one
    too. Checked on each proc for its own pairs, owned and ghost rods. Each near pair keeps its
@@ -482,20 +473,17 @@ int PairSpherocylHooke::rod_drifts(double half)
   // on one proc, while the box is the neighbor list's, each ghost moves with its owned rod:
   // the owned rods are checked (with the image shift's rounding), the ghosts follow them
   if (images_fixed && !same_box(image_box)) images_fixed = false;
-  // mark_moved's scratch marks and its list, owned and ghost rods
+  // mark_moved's drifts and its list, owned and ghost rods
   if (static_cast<int>(moved_list.size()) < nall) {
-    moved.resize(nall);
     moved_list.resize(nall);
     drift.resize(nall);
   }
   drift_per_rod = true;
-  drift_slack = images_fixed ? 2.0 * image_rounding() : 0.0;
   if (!images_fixed)
     return mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
-                      moved.data(), drift.data(), moved_list.data(), nall, half);
+                      drift.data(), moved_list.data(), nall, half);
   int count = mark_moved(atom->x[0], trim_x.data(), atom->quat[0], trim_q.data(), avec->length,
-                         moved.data(), drift.data(), moved_list.data(), nlocal,
-                         half - image_rounding());
+                         drift.data(), moved_list.data(), nlocal, half - image_rounding());
   const int nowned = count;
   for (int k = 0; k < nowned; k++) {
     const int o = moved_list[k];
@@ -623,7 +611,6 @@ bool PairSpherocylHooke::segments_near(int a, int b, double &gap) const
   gap = near_gap(d2, R);
   return true;
 }
-
 
 // rod a takes its present state as its near reference: for the pair tests (refs, one cache
 // line per rod, the axis from the quaternion once) and for mark_moved (trim_x, trim_q)
@@ -1433,7 +1420,7 @@ double PairSpherocylHooke::memory_usage()
   const double trimmed_list = bytes(pair_start) + bytes(near_count) + bytes(near) +
       bytes(near_flat) + bytes(row_dirty) + bytes(dirty_rows) + bytes(keep) + bytes(pair_gap) +
       bytes(outer_start) + bytes(outer_pair) + bytes(outer_row_start) + bytes(outer_row_pair) +
-      bytes(moved) + bytes(moved_list) + bytes(trim_x) + bytes(trim_q) + bytes(outer_x) +
+      bytes(moved_list) + bytes(trim_x) + bytes(trim_q) + bytes(outer_x) +
       bytes(outer_q) + bytes(image_of) + bytes(images_start) + bytes(images) + bytes(refs) +
       bytes(flat_next) + bytes(drift) + bytes(row_scratch);
   return Pair::memory_usage() + (double) nmax_count * sizeof(double) + trimmed_list;

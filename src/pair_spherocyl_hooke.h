@@ -124,7 +124,6 @@ class PairSpherocylHooke : public Pair {
   bool drift_per_rod = false;
   double drift_common = 0.0;
   std::vector<double> drift;
-  double drift_slack = 0.0;                // the image shift's rounding, per pair
   double gap_skips = 0.0;                  // near pairs the force loop left out by their gap
   std::vector<int> outer_start;            // per rod: its outer pairs, from outer_start[a] on
   struct OuterEntry {
@@ -139,7 +138,6 @@ class PairSpherocylHooke : public Pair {
   std::vector<RodRef> refs;                // per owned and ghost rod
   static constexpr int ROW_FIELDS = 9;     // check_row's arrays per pair (other rod, d^2)
   std::vector<double> row_scratch;
-  std::vector<char> moved;                 // mark_moved's marks (per owned and ghost rod)
   std::vector<int> moved_list;             // the rods marked in moved (a few of many), nmoved
   int nmoved = 0;
   std::vector<double> trim_x, trim_q;      // the near references' positions and quaternions
