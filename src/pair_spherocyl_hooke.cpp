@@ -374,7 +374,7 @@ template <class Fn> void PairSpherocylHooke::for_each_pair(Fn fn)
 {
   const int inum = list->inum;
   if (trimmed) {
-    for (const FlatPair &e : near_flat) fn(e.ii, e.jj, e.j, e.gap);
+    for (const FlatPair &e : near_flat) fn(e.ii, e.jj, e.j, pair_gap[e.p]);
   } else {
     static constexpr float NO_GAP = -std::numeric_limits<float>::infinity();
     const int *ilist = list->ilist, *numneigh = list->numneigh;
@@ -634,16 +634,17 @@ void PairSpherocylHooke::take_refs()
   for (int a = 0; a < nall; a++) take_ref(a);
 }
 
-// pair p (of row ii) near (with its gap) or not; returns true if that or the gap changed
+// pair p (of row ii) near (with its gap) or not; returns true if that changed (the row's
+// near pairs are collected again; the gap alone changes in place, near_flat reads pair_gap)
 bool PairSpherocylHooke::set_near(int p, int ii, bool is_near, double gap)
 {
   if (is_near) {
     // rounded down: the stored gap stays a lower bound
     float g = static_cast<float>(gap);
     if (static_cast<double>(g) > gap) g = std::nextafter(g, -std::numeric_limits<float>::max());
-    const bool changed = !keep[p] || g != pair_gap[p];
-    keep[p] = 1;
     pair_gap[p] = g;
+    const bool changed = !keep[p];
+    keep[p] = 1;
     return changed;
   }
   if (!keep[p]) return false;
@@ -692,7 +693,7 @@ void PairSpherocylHooke::check_row(int ii)
     if (d2[k] < Rm * Rm) outer_row_pair.push_back(p);
     if (d2[k] < Rs * Rs) {
       set_near(p, ii, true, near_gap(d2[k], R) - slack);
-      near[c++] = {k, jlist[k], pair_gap[p]};
+      near[c++] = {k, jlist[k]};
     } else if (keep[p]) {
       set_near(p, ii, false, 0.0);
     }
@@ -724,7 +725,7 @@ void PairSpherocylHooke::collect_row(int ii)
   const int *jlist = list->firstneigh[list->ilist[ii]];
   int c = pair_start[ii];
   for (int p = pair_start[ii]; p < pair_start[ii + 1]; p++)
-    if (keep[p]) near[c++] = {p - pair_start[ii], jlist[p - pair_start[ii]], pair_gap[p]};
+    if (keep[p]) near[c++] = {p - pair_start[ii], jlist[p - pair_start[ii]]};
   near_count[ii] = c - pair_start[ii];
 }
 
@@ -733,7 +734,7 @@ void PairSpherocylHooke::flatten_near()
   near_flat.clear();
   for (int ii = 0; ii < list->inum; ii++)
     for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++)
-      near_flat.push_back({ii, near[k].jj, near[k].j, near[k].gap});
+      near_flat.push_back({ii, near[k].jj, near[k].j, pair_start[ii] + near[k].jj});
 }
 
 // near_flat again after the rows in dirty_rows were collected again (a few rows of many):
@@ -750,7 +751,7 @@ void PairSpherocylHooke::patch_near_flat()
     while (hi != near_flat.cend() && hi->ii == ii) ++hi;
     flat_next.insert(flat_next.end(), from, lo);
     for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++)
-      flat_next.push_back({ii, near[k].jj, near[k].j, near[k].gap});
+      flat_next.push_back({ii, near[k].jj, near[k].j, pair_start[ii] + near[k].jj});
     from = hi;
   }
   flat_next.insert(flat_next.end(), from, near_flat.cend());

@@ -103,21 +103,22 @@ class PairSpherocylHooke : public Pair {
   std::vector<int> pair_start;             // per ilist index: first entry in keep, near
   std::vector<int> near_count;             // per ilist index: its near pairs, near[...]
   struct NearPair {
-    int jj;       // index in the row of the neighbor list
-    int j;        // the list entry there (j and special bits)
-    float gap;    // clearance at the two rods' near references, rounded down (pair_gap)
+    int jj;    // index in the row of the neighbor list
+    int j;     // the list entry there (j and special bits)
   };
   std::vector<NearPair> near;              // row ii's near pairs from pair_start[ii] on
   struct FlatPair {
     int ii, jj, j;    // the row (ilist index) and NearPair
-    float gap;
+    int p;            // the pair's index in keep and pair_gap (its gap changes in place)
   };
   // all near pairs in list order, what the force loop reads (most rows of a gas have none)
   std::vector<FlatPair> near_flat, flat_next;    // flat_next: patch_near_flat's buffer
   std::vector<char> row_dirty;             // per ilist index: a pair changed this step
   std::vector<int> dirty_rows;
   std::vector<char> keep;                  // per pair of the neighbor list: near or not
-  std::vector<float> pair_gap;             // per pair: its near gap when last checked
+  // per pair: its near gap when last checked, the clearance at the two rods' near
+  // references, rounded down
+  std::vector<float> pair_gap;
   // how far each rod may have moved from its near reference: one bound for all rods
   // (drift_common) while they share a reference, else per rod (drift; on one proc with
   // images_fixed the owned rods' entries serve their ghosts)
