@@ -66,18 +66,6 @@ static constexpr double DT_WARN = 0.1, DT_ERROR = 0.5;
 
 namespace {
 
-// a rod's stored axis, read when the pre-filter asks for it (host data; the host/device
-// mark only lets CUDA builds instantiate the shared kernel for it, as AtomRod)
-struct StoredAxis {
-  const double *a;
-  SPHEROCYL_INLINE void axis(double o[3]) const
-  {
-    o[0] = a[0];
-    o[1] = a[1];
-    o[2] = a[2];
-  }
-};
-
 // drift[i]: how far the axis segment of rod i may have moved since its reference (x0, q0),
 // segment_displacement_bound; the rods that moved farther than half go into list, in order,
 // and their number is returned. Flat arrays (LAMMPS allocates per-atom arrays contiguously):
@@ -353,7 +341,7 @@ void PairSpherocylHooke::compute(int eflag, int vflag)
    (trim_s). Each rod has a near reference (position and orientation); while every rod stays
    within s / 2 of its own (centre plus rotated ends: segment_displacement_bound), a pair
    left out cannot touch: it was farther than r_i + r_j + s between the two rods' references
-   when last checked (check_row, segments_near). The rods that moved farther check their
+   when last checked (check_row, ref_distances2). The rods that moved farther check their
    pairs again and take a new reference. They check their outer pairs only, those closer than
    r_i + r_j + m (trim_m > s) at the outer references, which all rods take at a check of every
    listed pair: a rod takes a near reference only while it is within (m - s) / 2 of its outer
@@ -571,45 +559,57 @@ double PairSpherocylHooke::image_rounding() const
   return 8.0 * std::numeric_limits<double>::epsilon() * 2.0 * big;
 }
 
-// the squared distance of the axis segments of rods a and b at their near references
-// (refs), or infinity where the contact kernel's exact pre-filter finds them farther apart
-// than r_a + r_b + margin (what the full test would reject too). A rod checked now takes its
-// present state as its reference first (take_refs, take_ref); the other rod of a pair stays
-// at its own: a pair left out is then farther than r_a + r_b + trim_s between the two
-// references, and stays apart while each rod is within trim_s / 2 of its own. (Rod b where it
-// is now would not do: b may have moved by up to trim_s / 2 from its reference before the
-// check and by as much back after it, a full trim_s, unseen.)
-SPHEROCYL_ALWAYS_INLINE inline double PairSpherocylHooke::trim_distance2(int a, int b,
-                                                                         double margin) const
-{
-  const RodRef &A = refs[a], &B = refs[b];
-  const StoredAxis rb{B.axis};
-  const double dx[3] = {A.x[0] - B.x[0], A.x[1] - B.x[1], A.x[2] - B.x[2]};
-  double ab[3], pa[3], pb[3], dp[3];
-  if (!prefilter_passes(dx, A.axis, A.h, A.h + A.r + margin, rb, B.h, B.h + B.r,
-                        A.r + B.r + margin, ab))
-    return std::numeric_limits<double>::infinity();
-  // two spheres: the centres' distance
-  if (A.h == 0.0 && B.h == 0.0) return dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-  return segment_closest_points(A.x, A.axis, A.h, B.x, ab, B.h, pa, pb, dp);
-}
-
 // the gap of a near pair at distance d2 of the references: a lower bound of the clearance
-// d - r_a - r_b there (the pre-filter's relative margin covers the rounding of d)
+// d - r_a - r_b there (a relative margin, the contact pre-filter's, covers the rounding of d)
 static double near_gap(double d2, double R)
 {
   return std::sqrt(d2) - R * (1.0 + PREFILTER_MARGIN);
 }
 
-// whether rods a and b are near (and their gap), for an outer pair (the pre-filter at the
-// near margin)
-bool PairSpherocylHooke::segments_near(int a, int b, double &gap) const
+// the squared distances of the axis segments of rod a and n other rods (other(k)) at their
+// near references, and the others' half lengths and cap radii, through row_scratch
+// (segment_distances2: one branch-free loop). A rod checked now takes its present state as
+// its reference first (take_refs, take_ref); the other rod of a pair stays at its own: a
+// pair left out is then farther than r_a + r_b + trim_s between the two references, and
+// stays apart while each rod is within trim_s / 2 of its own. (Rod b where it is now would
+// not do: b may have moved by up to trim_s / 2 from its reference before the check and by as
+// much back after it, a full trim_s, unseen.)
+template <class Other>
+PairSpherocylHooke::RefDistances PairSpherocylHooke::ref_distances2(int a, int n, Other other)
 {
-  const double R = refs[a].r + refs[b].r;
-  const double d2 = trim_distance2(a, b, trim_s);
-  if (!(d2 < (R + trim_s) * (R + trim_s))) return false;
-  gap = near_gap(d2, R);
-  return true;
+  if (static_cast<int>(row_scratch.size()) < ROW_FIELDS * n) row_scratch.resize(ROW_FIELDS * n);
+  double *bx = row_scratch.data(), *by = bx + n, *bz = by + n, *ax = bz + n, *ay = ax + n,
+         *az = ay + n, *hb = az + n, *rb = hb + n, *d2 = rb + n;
+  for (int k = 0; k < n; k++) {
+    const RodRef &B = refs[other(k)];
+    bx[k] = B.x[0];
+    by[k] = B.x[1];
+    bz[k] = B.x[2];
+    ax[k] = B.axis[0];
+    ay[k] = B.axis[1];
+    az[k] = B.axis[2];
+    hb[k] = B.h;
+    rb[k] = B.r;
+  }
+  const RodRef &A = refs[a];
+  segment_distances2(A.x, A.axis, A.h, n, bx, by, bz, ax, ay, az, hb, d2);
+  return {hb, rb, d2};
+}
+
+// pair k of ref_distances2 (of rod A) closer than r_a + r_b + margin: the distance less the
+// slack of nearly parallel segments (segment_distance2_select)
+SPHEROCYL_ALWAYS_INLINE inline bool
+PairSpherocylHooke::RefDistances::within(const RodRef &A, int k, double margin) const
+{
+  const double Rx = A.r + rb[k] + margin + SELECT_PARALLEL_SLACK * (A.h + hb[k]);
+  return d2[k] < Rx * Rx;
+}
+
+// the gap of pair k, a lower bound of its clearance (less the slack)
+SPHEROCYL_ALWAYS_INLINE inline double PairSpherocylHooke::RefDistances::gap(const RodRef &A,
+                                                                          int k) const
+{
+  return near_gap(d2[k], A.r + rb[k]) - SELECT_PARALLEL_SLACK * (A.h + hb[k]);
 }
 
 // rod a takes its present state as its near reference: for the pair tests (refs, one cache
@@ -668,31 +668,14 @@ void PairSpherocylHooke::check_row(int ii)
   const int i = list->ilist[ii];
   const int *jlist = list->firstneigh[i];
   const int p0 = pair_start[ii], n = pair_start[ii + 1] - p0;
-  if (static_cast<int>(row_scratch.size()) < ROW_FIELDS * n) row_scratch.resize(ROW_FIELDS * n);
-  double *bx = row_scratch.data(), *by = bx + n, *bz = by + n, *ax = bz + n, *ay = ax + n,
-         *az = ay + n, *hb = az + n, *rb = hb + n, *d2 = rb + n;
-  for (int k = 0; k < n; k++) {
-    const RodRef &B = refs[jlist[k] & NEIGHMASK];
-    bx[k] = B.x[0];
-    by[k] = B.x[1];
-    bz[k] = B.x[2];
-    ax[k] = B.axis[0];
-    ay[k] = B.axis[1];
-    az[k] = B.axis[2];
-    hb[k] = B.h;
-    rb[k] = B.r;
-  }
+  const RefDistances d = ref_distances2(i, n, [&](int k) { return jlist[k] & NEIGHMASK; });
   const RodRef &A = refs[i];
-  segment_distances2(A.x, A.axis, A.h, n, bx, by, bz, ax, ay, az, hb, d2);
   int c = p0;
   for (int k = 0; k < n; k++) {
-    // the distance less the slack of nearly parallel segments
-    const double slack = SELECT_PARALLEL_SLACK * (A.h + hb[k]);
-    const double R = A.r + rb[k], Rs = R + trim_s + slack, Rm = R + trim_m + slack;
     const int p = p0 + k;
-    if (d2[k] < Rm * Rm) outer_row_pair.push_back(p);
-    if (d2[k] < Rs * Rs) {
-      set_near(p, ii, true, near_gap(d2[k], R) - slack);
+    if (d.within(A, k, trim_m)) outer_row_pair.push_back(p);
+    if (d.within(A, k, trim_s)) {
+      set_near(p, ii, true, d.gap(A, k));
       near[c++] = {k, jlist[k]};
     } else if (keep[p]) {
       set_near(p, ii, false, 0.0);
@@ -705,15 +688,17 @@ void PairSpherocylHooke::check_row(int ii)
 // the outer pairs of row ii checked again for the near level; returns true if one changed
 bool PairSpherocylHooke::check_row_outer(int ii)
 {
-  if (outer_row_start[ii] == outer_row_start[ii + 1]) return false;
-  const int i = list->ilist[ii];
+  const int k0 = outer_row_start[ii], n = outer_row_start[ii + 1] - k0;
+  if (n == 0) return false;
+  const int i = list->ilist[ii], p0 = pair_start[ii];
   const int *jlist = list->firstneigh[i];
+  const RefDistances d = ref_distances2(
+      i, n, [&](int k) { return jlist[outer_row_pair[k0 + k] - p0] & NEIGHMASK; });
   bool changed = false;
-  for (int k = outer_row_start[ii]; k < outer_row_start[ii + 1]; k++) {
-    const int p = outer_row_pair[k];
-    double gap = 0.0;
-    const bool is_near = segments_near(i, jlist[p - pair_start[ii]] & NEIGHMASK, gap);
-    changed = set_near(p, ii, is_near, gap) || changed;
+  for (int k = 0; k < n; k++) {
+    const bool is_near = d.within(refs[i], k, trim_s);
+    changed = set_near(outer_row_pair[k0 + k], ii, is_near, is_near ? d.gap(refs[i], k) : 0.0) ||
+        changed;
   }
   return changed;
 }
@@ -848,15 +833,14 @@ void PairSpherocylHooke::trim(TrimScope scope)
     }
     // each checks its outer pairs (they come with the other rod: no walk through the list)
     for (int k = 0; k < nmoved; k++) {
-      const int a = moved_list[k];
-      for (int e = outer_start[a]; e < outer_start[a + 1]; e++) {
-        const OuterEntry &o = outer_pair[e];
-        const int ii = o.ii;
-        double gap = 0.0;
-        const bool is_near = segments_near(a, o.other, gap);
-        if (set_near(o.p, ii, is_near, gap) && !row_dirty[ii]) {
-          row_dirty[ii] = 1;
-          dirty_rows.push_back(ii);
+      const int a = moved_list[k], e0 = outer_start[a], n = outer_start[a + 1] - e0;
+      const RefDistances d = ref_distances2(a, n, [&](int e) { return outer_pair[e0 + e].other; });
+      for (int e = 0; e < n; e++) {
+        const OuterEntry &o = outer_pair[e0 + e];
+        const bool is_near = d.within(refs[a], e, trim_s);
+        if (set_near(o.p, o.ii, is_near, is_near ? d.gap(refs[a], e) : 0.0) && !row_dirty[o.ii]) {
+          row_dirty[o.ii] = 1;
+          dirty_rows.push_back(o.ii);
         }
       }
     }

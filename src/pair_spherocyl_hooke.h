@@ -164,8 +164,13 @@ class PairSpherocylHooke : public Pair {
   int rod_drifts(double half);
   enum TrimScope { TRIM_NEW_LIST, TRIM_ALL_PAIRS, TRIM_MOVED, TRIM_OUTER_PAIRS };
   void trim(TrimScope scope);
-  double trim_distance2(int a, int b, double margin) const;
-  bool segments_near(int a, int b, double &gap) const;
+  // ref_distances2's results, in row_scratch: the others' half lengths, cap radii, d^2
+  struct RefDistances {
+    const double *hb, *rb, *d2;
+    bool within(const RodRef &A, int k, double margin) const;
+    double gap(const RodRef &A, int k) const;
+  };
+  template <class Other> RefDistances ref_distances2(int a, int n, Other other);
   void take_ref(int a);
   void take_refs();
   double common_bound(const std::vector<double> &x0, const std::vector<double> &q0,
