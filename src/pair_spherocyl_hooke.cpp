@@ -362,7 +362,7 @@ template <class Fn> void PairSpherocylHooke::for_each_pair(Fn fn)
 {
   const int inum = list->inum;
   if (trimmed) {
-    for (const FlatPair &e : near_flat) fn(e.ii, e.jj, e.j, pair_gap[e.p]);
+    for (const FlatPair &e : near_flat) fn(e.ii, e.jj, e.j, e.gap);
   } else {
     static constexpr float NO_GAP = -std::numeric_limits<float>::infinity();
     const int *ilist = list->ilist, *numneigh = list->numneigh;
@@ -635,7 +635,7 @@ void PairSpherocylHooke::take_refs()
 }
 
 // pair p (of row ii) near (with its gap) or not; returns true if that changed (the row's
-// near pairs are collected again; the gap alone changes in place, near_flat reads pair_gap)
+// near pairs are collected again; a new gap alone is copied into near_flat)
 bool PairSpherocylHooke::set_near(int p, int ii, bool is_near, double gap)
 {
   if (is_near) {
@@ -714,32 +714,49 @@ void PairSpherocylHooke::collect_row(int ii)
   near_count[ii] = c - pair_start[ii];
 }
 
+// near pair n of row ii as the force loop reads it
+PairSpherocylHooke::FlatPair PairSpherocylHooke::flat_pair(int ii, const NearPair &n) const
+{
+  return {ii, n.jj, n.j, pair_gap[pair_start[ii] + n.jj]};
+}
+
 void PairSpherocylHooke::flatten_near()
 {
   near_flat.clear();
   for (int ii = 0; ii < list->inum; ii++)
     for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++)
-      near_flat.push_back({ii, near[k].jj, near[k].j, pair_start[ii] + near[k].jj});
+      near_flat.push_back(flat_pair(ii, near[k]));
 }
 
-// near_flat again after the rows in dirty_rows were collected again (a few rows of many):
-// the other rows' runs are copied whole, the dirty rows' entries taken from near
+// near_flat again for the rows in dirty_rows (a few rows of many): a collected row's entries
+// from near, a row of new gaps alone in place; while no row was collected, near_flat stays
 void PairSpherocylHooke::patch_near_flat()
 {
   std::sort(dirty_rows.begin(), dirty_rows.end());
+  bool collected = false;
+  for (const int ii : dirty_rows) collected = collected || row_dirty[ii] == ROW_PAIRS;
   flat_next.clear();
-  auto from = near_flat.cbegin();
+  auto from = near_flat.begin();
   const auto by_row = [](const FlatPair &e, int ii) { return e.ii < ii; };
   for (const int ii : dirty_rows) {
-    const auto lo = std::lower_bound(from, near_flat.cend(), ii, by_row);
+    const auto lo = std::lower_bound(from, near_flat.end(), ii, by_row);
     auto hi = lo;
-    while (hi != near_flat.cend() && hi->ii == ii) ++hi;
-    flat_next.insert(flat_next.end(), from, lo);
-    for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++)
-      flat_next.push_back({ii, near[k].jj, near[k].j, pair_start[ii] + near[k].jj});
+    while (hi != near_flat.end() && hi->ii == ii) ++hi;
+    if (row_dirty[ii] == ROW_GAPS)
+      for (auto e = lo; e != hi; ++e) e->gap = pair_gap[pair_start[ii] + e->jj];
+    if (collected) {
+      flat_next.insert(flat_next.end(), from, lo);
+      if (row_dirty[ii] == ROW_PAIRS)
+        for (int k = pair_start[ii]; k < pair_start[ii] + near_count[ii]; k++)
+          flat_next.push_back(flat_pair(ii, near[k]));
+      else
+        flat_next.insert(flat_next.end(), lo, hi);
+    }
     from = hi;
+    row_dirty[ii] = ROW_CLEAN;
   }
-  flat_next.insert(flat_next.end(), from, near_flat.cend());
+  if (!collected) return;
+  flat_next.insert(flat_next.end(), from, near_flat.end());
   near_flat.swap(flat_next);
 }
 
@@ -793,7 +810,7 @@ void PairSpherocylHooke::trim(TrimScope scope)
     pair_gap.assign(npairs, 0.0f);
     near.resize(npairs);
     near_count.assign(inum, 0);
-    row_dirty.assign(inum, 0);
+    row_dirty.assign(inum, ROW_CLEAN);
     trim_hmax = 0.0;
     for (int a = 0; a < nall; a++) trim_hmax = MAX(trim_hmax, 0.5 * avec->length[a]);
     find_images();
@@ -838,16 +855,17 @@ void PairSpherocylHooke::trim(TrimScope scope)
       for (int e = 0; e < n; e++) {
         const OuterEntry &o = outer_pair[e0 + e];
         const bool is_near = d.within(refs[a], e, trim_s);
-        if (set_near(o.p, o.ii, is_near, is_near ? d.gap(refs[a], e) : 0.0) && !row_dirty[o.ii]) {
-          row_dirty[o.ii] = 1;
-          dirty_rows.push_back(o.ii);
+        const char mark = set_near(o.p, o.ii, is_near, is_near ? d.gap(refs[a], e) : 0.0)
+            ? ROW_PAIRS
+            : (is_near ? ROW_GAPS : ROW_CLEAN);
+        if (mark > row_dirty[o.ii]) {
+          if (row_dirty[o.ii] == ROW_CLEAN) dirty_rows.push_back(o.ii);
+          row_dirty[o.ii] = mark;
         }
       }
     }
-    for (const int ii : dirty_rows) {
-      collect_row(ii);
-      row_dirty[ii] = 0;
-    }
+    for (const int ii : dirty_rows)
+      if (row_dirty[ii] == ROW_PAIRS) collect_row(ii);
     if (!dirty_rows.empty()) patch_near_flat();
   }
   if (scope != TRIM_MOVED) {

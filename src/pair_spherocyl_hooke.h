@@ -109,11 +109,14 @@ class PairSpherocylHooke : public Pair {
   std::vector<NearPair> near;              // row ii's near pairs from pair_start[ii] on
   struct FlatPair {
     int ii, jj, j;    // the row (ilist index) and NearPair
-    int p;            // the pair's index in keep and pair_gap (its gap changes in place)
+    float gap;        // pair_gap's (a copy: the force loop reads one array)
   };
   // all near pairs in list order, what the force loop reads (most rows of a gas have none)
   std::vector<FlatPair> near_flat, flat_next;    // flat_next: patch_near_flat's buffer
-  std::vector<char> row_dirty;             // per ilist index: a pair changed this step
+  // per ilist index, this step: a pair became near or apart (ROW_PAIRS: the row is collected
+  // again), or a near pair was checked again (ROW_GAPS: its gap in near_flat is refreshed)
+  enum : char { ROW_CLEAN = 0, ROW_GAPS = 1, ROW_PAIRS = 2 };
+  std::vector<char> row_dirty;
   std::vector<int> dirty_rows;
   std::vector<char> keep;                  // per pair of the neighbor list: near or not
   // per pair: its near gap when last checked, the clearance at the two rods' near
@@ -187,6 +190,7 @@ class PairSpherocylHooke : public Pair {
   void collect_row(int ii);
   void flatten_near();    // near_flat from the rows' near pairs
   void patch_near_flat();    // near_flat again for the rows in dirty_rows
+  FlatPair flat_pair(int ii, const NearPair &n) const;
   double trim_margin() const;
   double trim_outer_margin(double s) const;
   template <class Fn> void for_each_pair(Fn fn);
