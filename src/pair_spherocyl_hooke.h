@@ -140,7 +140,7 @@ class PairSpherocylHooke : public Pair {
     double x[3], axis[3], h, r;
   };
   std::vector<RodRef> refs;                // per owned and ghost rod
-  static constexpr int ROW_FIELDS = 9;     // check_row's arrays per pair (other rod, d^2)
+  static constexpr int ROW_FIELDS = 9;     // ref_distances2's arrays per pair (other rod, d^2)
   std::vector<double> row_scratch;
   std::vector<int> moved_list;             // the rods marked in moved (a few of many), nmoved
   int nmoved = 0;
