@@ -399,7 +399,7 @@ double PairSpherocylHooke::trim_outer_margin(double s) const
 }
 
 // true if the trimmed list must be made again, in full (a new neighbor list) or for the
-// rods that left their reference (marked in moved)
+// rods that left their reference (rod_drifts' moved_list)
 bool PairSpherocylHooke::trim_needed(bool list_rebuilt)
 {
   if (list_rebuilt) {
@@ -559,13 +559,6 @@ double PairSpherocylHooke::image_rounding() const
   return 8.0 * std::numeric_limits<double>::epsilon() * 2.0 * big;
 }
 
-// the gap of a near pair at distance d2 of the references: a lower bound of the clearance
-// d - r_a - r_b there (a relative margin, the contact pre-filter's, covers the rounding of d)
-static double near_gap(double d2, double R)
-{
-  return std::sqrt(d2) - R * (1.0 + PREFILTER_MARGIN);
-}
-
 // the squared distances of the axis segments of rod a and n other rods (other(k)) at their
 // near references, and the others' half lengths and cap radii, through row_scratch
 // (segment_distances2: one branch-free loop). A rod checked now takes its present state as
@@ -605,11 +598,13 @@ PairSpherocylHooke::RefDistances::within(const RodRef &A, int k, double margin) 
   return d2[k] < Rx * Rx;
 }
 
-// the gap of pair k, a lower bound of its clearance (less the slack)
+// the gap of pair k: a lower bound of its clearance d - r_a - r_b at the references, less
+// the slack (a relative margin, the contact pre-filter's, covers the rounding of d)
 SPHEROCYL_ALWAYS_INLINE inline double PairSpherocylHooke::RefDistances::gap(const RodRef &A,
                                                                           int k) const
 {
-  return near_gap(d2[k], A.r + rb[k]) - SELECT_PARALLEL_SLACK * (A.h + hb[k]);
+  return std::sqrt(d2[k]) - (A.r + rb[k]) * (1.0 + PREFILTER_MARGIN) -
+      SELECT_PARALLEL_SLACK * (A.h + hb[k]);
 }
 
 // rod a takes its present state as its near reference: for the pair tests (refs, one cache
@@ -634,8 +629,8 @@ void PairSpherocylHooke::take_refs()
   for (int a = 0; a < nall; a++) take_ref(a);
 }
 
-// pair p (of row ii) near (with its gap) or not; returns true if that changed (the row's
-// near pairs are collected again; a new gap alone is copied into near_flat)
+// pair p (of row ii) near (with its gap) or not; returns true if that changed (the caller
+// collects the row's near pairs again; a new gap alone reaches near_flat as ROW_GAPS)
 bool PairSpherocylHooke::set_near(int p, int ii, bool is_near, double gap)
 {
   if (is_near) {

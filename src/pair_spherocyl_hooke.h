@@ -142,7 +142,7 @@ class PairSpherocylHooke : public Pair {
   std::vector<RodRef> refs;                // per owned and ghost rod
   static constexpr int ROW_FIELDS = 9;     // ref_distances2's arrays per pair (other rod, d^2)
   std::vector<double> row_scratch;
-  std::vector<int> moved_list;             // the rods marked in moved (a few of many), nmoved
+  std::vector<int> moved_list;             // rods farther than s / 2 (mark_moved), nmoved
   int nmoved = 0;
   std::vector<double> trim_x, trim_q;      // the near references' positions and quaternions
   std::vector<double> outer_x, outer_q;    // the outer references (common to all rods)
