@@ -16,6 +16,9 @@
 // Mass and inertia are constants of the step where on this proc all atoms of the group have
 // one mass, radius and length (find_one_shape, on the steps that look for atoms without a
 // state): a step then reads none of the three (24 bytes per atom); else it reads them.
+// Initial and fused steps launch one of three kernel variants (FinchamVariant, in the
+// header): the start path is compiled only into the variant of the steps that look for atoms
+// without a state, the constants only into the one-shape variant.
 // The continuation rule, the start from omega and the steps that look for atoms without a
 // state (FixNVEFincham::starts_possible) are those of the CPU fix.
 
@@ -95,6 +98,17 @@ void FixNVEFinchamKokkos<DeviceType>::launch(spherocyl_mask_t read, spherocyl_ma
   atomKK->modified(execution_space, modify);
 }
 
+// the kernel variant of this step: the start path only where atoms may need it, the shape as
+// constants where there is one
+template <class DeviceType>
+template <template <int> class Tag>
+void FixNVEFinchamKokkos<DeviceType>::launch_step()
+{
+  if (check || restore) launch<Tag<FINCHAM_START>>(STEP_READ, check ? START_MODIFY : STEP_MODIFY);
+  else if (one_shape) launch<Tag<FINCHAM_ONE_SHAPE>>(STEP_READ, STEP_MODIFY);
+  else launch<Tag<FINCHAM_PER_ATOM>>(STEP_READ, STEP_MODIFY);
+}
+
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::setup(int)
 {
   check_starts = true;
@@ -114,25 +128,20 @@ template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::initial_integr
 {
   step_flags();
   if (check) find_one_shape();
-  launch<TagFinchamInitial>(STEP_READ, check ? START_MODIFY : STEP_MODIFY);
+  launch_step<TagFinchamInitial>();
 }
 
-// mass and inertia per atom: atoms may have arrived at a neighbor list build of this step,
-// after find_one_shape
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::final_integrate()
 {
   omega_full = true;
-  const bool shape_found = one_shape;
-  one_shape = false;
   launch<TagFinchamFinal>(STEP_READ, FINAL_MODIFY);
-  one_shape = shape_found;
 }
 
 template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::fused_integrate(int)
 {
   step_flags();
   if (check) find_one_shape();
-  launch<TagFinchamFused>(STEP_READ, check ? START_MODIFY : STEP_MODIFY);
+  launch_step<TagFinchamFused>();
 }
 
 /* ----------------------------------------------------------------------
@@ -203,15 +212,21 @@ template <class DeviceType> void FixNVEFinchamKokkos<DeviceType>::find_one_shape
 }
 
 template <class DeviceType>
+template <int VARIANT>
 KOKKOS_INLINE_FUNCTION double FixNVEFinchamKokkos<DeviceType>::mass_of(int i) const
 {
+  if (VARIANT == FINCHAM_ONE_SHAPE) return shape_mass;
+  if (VARIANT == FINCHAM_PER_ATOM) return rmass(i);
   return one_shape ? shape_mass : rmass(i);
 }
 
 template <class DeviceType>
+template <int VARIANT>
 KOKKOS_INLINE_FUNCTION RotorInertia FixNVEFinchamKokkos<DeviceType>::inertia_of(int i) const
 {
-  return one_shape ? shape_inertia : rotor_inertia(rmass(i), radius(i), length(i));
+  if (VARIANT == FINCHAM_ONE_SHAPE) return shape_inertia;
+  if (VARIANT == FINCHAM_START && one_shape) return shape_inertia;
+  return rotor_inertia(rmass(i), radius(i), length(i));
 }
 
 /* ----------------------------------------------------------------------
@@ -234,10 +249,11 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinch
 // kicks (1, or 2 for final + initial of the fused step) velocity half kicks, added one after
 // the other as the separate calls add them; f, m read and v written once
 template <class DeviceType>
+template <int VARIANT>
 KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::translate_half(int i,
                                                                            int kicks) const
 {
-  const double dtfm = dtf / mass_of(i);
+  const double dtfm = dtf / mass_of<VARIANT>(i);
   for (int k = 0; k < 3; k++) {
     const double a = dtfm * f(i, k);
     double vk = v(i, k) + a;
@@ -246,19 +262,20 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::translate_half(int 
   }
 }
 
-// drift, the half-step omega (back from fincham_half after a full step; (re)started if
-// needed, as the CPU fix's start_leapfrog), one Fincham step
+// drift, the half-step omega (in the start variant: back from fincham_half after a full step,
+// or (re)started if needed, as the CPU fix's start_leapfrog), one Fincham step
 template <class DeviceType>
+template <int VARIANT>
 KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::rotate(int i) const
 {
   for (int k = 0; k < 3; k++) x(i, k) += dt * v(i, k);
 
   double q[4] = {quat(i, 0), quat(i, 1), quat(i, 2), quat(i, 3)};
   const double ts[3] = {torque(i, 0) * ftm2v, torque(i, 1) * ftm2v, torque(i, 2) * ftm2v};
-  const RotorInertia I = inertia_of(i);
-  const double state_dt = (check || restore) ? half(i, HALF_DT) : dt;
+  const RotorInertia I = inertia_of<VARIANT>(i);
+  const double state_dt = VARIANT == FINCHAM_START ? half(i, HALF_DT) : dt;
   double om[3];
-  if (state_dt != dt) {
+  if (VARIANT == FINCHAM_START && state_dt != dt) {
     // no state of this timestep: start from the stored full-step w or from omega
     double wf[3];
     if (state_dt > 0.0) {
@@ -270,7 +287,8 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::rotate(int i) const
     fincham_start_omega(q, wf, ts, I, dt, om);
     half(i, HALF_DT) = dt;
   } else {
-    for (int k = 0; k < 3; k++) om[k] = restore ? half(i, k) : omega(i, k);
+    const bool from_half = VARIANT == FINCHAM_START && restore;
+    for (int k = 0; k < 3; k++) om[k] = from_half ? half(i, k) : omega(i, k);
   }
 
   fincham_rotate(q, om, ts, I, dt);
@@ -279,28 +297,31 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::rotate(int i) const
 }
 
 template <class DeviceType>
-KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamInitial,
-                                                                      const int &i) const
+template <int VARIANT>
+KOKKOS_INLINE_FUNCTION void
+FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamInitial<VARIANT>, const int &i) const
 {
   if (!all_atoms && !(mask(i) & groupbit)) return;
-  translate_half(i, 1);
-  rotate(i);
+  translate_half<VARIANT>(i, 1);
+  rotate<VARIANT>(i);
 }
 
-// atoms created during this step have no state: velocity half kick only, omega as given
+// atoms created during this step have no state: velocity half kick only, omega as given.
+// Mass and inertia per atom: atoms may have arrived at a neighbor list build of this step,
+// after find_one_shape.
 template <class DeviceType>
 KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamFinal,
                                                                       const int &i) const
 {
   if (!all_atoms && !(mask(i) & groupbit)) return;
-  translate_half(i, 1);
+  translate_half<FINCHAM_PER_ATOM>(i, 1);
   if (half(i, HALF_DT) != dt) return;
   const double q[4] = {quat(i, 0), quat(i, 1), quat(i, 2), quat(i, 3)};
   const double wh[3] = {omega(i, 0), omega(i, 1), omega(i, 2)};
   for (int k = 0; k < 3; k++) half(i, k) = wh[k];
   const double ts[3] = {torque(i, 0) * ftm2v, torque(i, 1) * ftm2v, torque(i, 2) * ftm2v};
   double wf[3], om[3];
-  fincham_full_step(q, wh, ts, inertia_of(i), dt, wf, om);
+  fincham_full_step(q, wh, ts, inertia_of<FINCHAM_PER_ATOM>(i), dt, wf, om);
   for (int k = 0; k < 3; k++) {
     full(i, k) = wf[k];
     omega(i, k) = om[k];
@@ -310,12 +331,13 @@ KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinch
 // final of this step, initial of the next; an atom created during this step starts from its
 // omega with this torque, as the separate calls do
 template <class DeviceType>
-KOKKOS_INLINE_FUNCTION void FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamFused,
-                                                                      const int &i) const
+template <int VARIANT>
+KOKKOS_INLINE_FUNCTION void
+FixNVEFinchamKokkos<DeviceType>::operator()(TagFinchamFused<VARIANT>, const int &i) const
 {
   if (!all_atoms && !(mask(i) & groupbit)) return;
-  translate_half(i, 2);
-  rotate(i);
+  translate_half<VARIANT>(i, 2);
+  rotate<VARIANT>(i);
 }
 
 namespace LAMMPS_NS {

@@ -19,10 +19,19 @@ FixStyle(nve/fincham/kk/host,FixNVEFinchamKokkos<LMPHostType>);
 
 namespace LAMMPS_NS {
 
+// The step kernels come in three variants (FinchamVariant), each compiled for what it does:
+// the kernel of the common step neither holds the start path nor reads the shape where
+// there is one, so it needs fewer registers (ptxas, sm_90: 60 for the start variant, 44
+// for one shape).
+enum FinchamVariant {
+  FINCHAM_START,        // atoms may need a (re)start (check or restore); one_shape decides
+  FINCHAM_PER_ATOM,     // every atom continues; mass and inertia read per atom
+  FINCHAM_ONE_SHAPE     // every atom continues; one mass and inertia for all
+};
 struct TagFinchamSetup {};
-struct TagFinchamInitial {};
+template <int VARIANT> struct TagFinchamInitial {};
 struct TagFinchamFinal {};
-struct TagFinchamFused {};
+template <int VARIANT> struct TagFinchamFused {};
 
 // fix nve/fincham on Kokkos: the CPU fix's step (the spherocyl_fincham.h kernels) with the
 // leap-frog state of atom_style spherocyl/kk on the device. Between output steps VerletKokkos
@@ -44,9 +53,11 @@ template <class DeviceType> class FixNVEFinchamKokkos : public FixNVEFincham {
   void fused_integrate(int) override;
 
   KOKKOS_INLINE_FUNCTION void operator()(TagFinchamSetup, const int &i) const;
-  KOKKOS_INLINE_FUNCTION void operator()(TagFinchamInitial, const int &i) const;
+  template <int VARIANT>
+  KOKKOS_INLINE_FUNCTION void operator()(TagFinchamInitial<VARIANT>, const int &i) const;
   KOKKOS_INLINE_FUNCTION void operator()(TagFinchamFinal, const int &i) const;
-  KOKKOS_INLINE_FUNCTION void operator()(TagFinchamFused, const int &i) const;
+  template <int VARIANT>
+  KOKKOS_INLINE_FUNCTION void operator()(TagFinchamFused<VARIANT>, const int &i) const;
 
  private:
   template <class D, class H> friend void fetch_rod_views(AtomKokkos *, H &);
@@ -68,12 +79,14 @@ template <class DeviceType> class FixNVEFinchamKokkos : public FixNVEFincham {
   SpherocylKernel::RotorInertia shape_inertia;
 
   template <class Tag> void launch(spherocyl_mask_t read, spherocyl_mask_t modify);
+  template <template <int> class Tag> void launch_step();
   void step_flags();
   void find_one_shape();
-  KOKKOS_INLINE_FUNCTION double mass_of(int i) const;
+  template <int VARIANT> KOKKOS_INLINE_FUNCTION double mass_of(int i) const;
+  template <int VARIANT>
   KOKKOS_INLINE_FUNCTION SpherocylKernel::RotorInertia inertia_of(int i) const;
-  KOKKOS_INLINE_FUNCTION void translate_half(int i, int kicks) const;
-  KOKKOS_INLINE_FUNCTION void rotate(int i) const;
+  template <int VARIANT> KOKKOS_INLINE_FUNCTION void translate_half(int i, int kicks) const;
+  template <int VARIANT> KOKKOS_INLINE_FUNCTION void rotate(int i) const;
 };
 
 }    // namespace LAMMPS_NS
