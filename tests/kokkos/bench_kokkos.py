@@ -52,7 +52,8 @@ def loop_time(log):
 def kernel_label(name):
     """A short name for a demangled Kokkos kernel: the LAMMPS functor class and its tag."""
     cls = re.findall(r"LAMMPS_NS::(\w+)", name)
-    tag = re.findall(r"(Tag\w+)", name)
+    # with its template arguments: the variants of one tag (e.g. TagFinchamFused<...>) apart
+    tag = re.findall(r"(Tag\w+(?:<[^<>]*>)?)", name)
     kind = re.search(r"Kokkos::Impl::(Parallel\w+|ParallelScan\w*)", name)
     parts = [cls[0] if cls else None, tag[0] if tag else None]
     label = " ".join(p for p in parts if p)
