@@ -53,7 +53,8 @@ def kernel_label(name):
     """A short name for a demangled Kokkos kernel: the LAMMPS functor class and its tag."""
     cls = re.findall(r"LAMMPS_NS::(\w+)", name)
     # with its template arguments: the variants of one tag (e.g. TagFinchamFused<...>) apart
-    tag = re.findall(r"(Tag\w+(?:<[^<>]*>)?)", name)
+    # (namespaces dropped, to keep the label short)
+    tag = [re.sub(r"\w+::", "", t) for t in re.findall(r"(Tag\w+(?:<[^<>]*>)?)", name)]
     kind = re.search(r"Kokkos::Impl::(Parallel\w+|ParallelScan\w*)", name)
     parts = [cls[0] if cls else None, tag[0] if tag else None]
     label = " ".join(p for p in parts if p)
@@ -146,9 +147,11 @@ def main():
             total = sum(v[1] for v in split.values())
             print(f'\nper-kernel GPU time, {style} {neigh}, N = {n ** 3}, {steps} steps (+ setup), '
                   f'ncu gpu__time_duration.sum: {total / steps:.4f} ms/step in kernels')
-            print(f'{"kernel":72s} {"launches":>8s} {"us/step":>9s} {"%":>6s}')
-            for label, (cnt, ms) in sorted(split.items(), key=lambda kv: -kv[1][1])[:14]:
-                print(f'{label[:72]:72s} {cnt:8d} {1e3 * ms / steps:9.2f} '
+            rows = sorted(split.items(), key=lambda kv: -kv[1][1])[:14]
+            w = max(len('kernel'), *(len(label) for label, _ in rows))  # labels are not cut
+            print(f'{"kernel":{w}s} {"launches":>8s} {"us/step":>9s} {"%":>6s}')
+            for label, (cnt, ms) in rows:
+                print(f'{label:{w}s} {cnt:8d} {1e3 * ms / steps:9.2f} '
                       f'{100 * ms / total:6.1f}')
     return 0
 
