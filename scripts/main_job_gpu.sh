@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The GPU main job: build LAMMPS + SPHEROCYL with Kokkos (CUDA) into build-gpu/, then run the
 # paper's case on one GPU: N = 32768 rods (xi = 3, e_n = 0.88) with the /kk styles and LAMMPS's
-# gran/hooke/history/kk spheres from the same start, both at once; writes the plots and the
-# summary of the main job into out/main-gpu/.
+# gran/hooke/history/kk spheres from the same start, one after the other; writes the plots and
+# the summary of the main job into out/main-gpu/.
 #
 #   bash scripts/main_job_gpu.sh --kokkos-root DIR        # an installed Kokkos built with CUDA
 #   bash scripts/main_job_gpu.sh --lammps-tree DIR [--arch HOPPER90]

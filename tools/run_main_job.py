@@ -8,7 +8,9 @@ the analysis and one plot.
 
 Writes OUT/<case>/ (data, log, series, snapshots, result.json), OUT/main_job.png and
 OUT/summary.txt. Runs in about 1-2 minutes on one core of a 2-core machine. --kokkos: the
-/kk styles on one GPU, the spheres with LAMMPS's gran/hooke/history/kk; both cases run at once.
+/kk styles on one GPU, the spheres with LAMMPS's gran/hooke/history/kk. The two cases run one
+after the other: two LAMMPS processes on one GPU share it by time slices (run at once, each
+took about 3.9 ms per step on an H100, against 0.38 ms for in.hcs alone; doc/howto_hcs.rst).
 """
 import argparse
 import os
@@ -50,7 +52,7 @@ def main(argv=None):
     print(f"main job: {rods.name} and {spheres.name} in {a.out}"
           + (f" (LAMMPS arguments {' '.join(lmp_args)})" if lmp_args else ""), flush=True)
     r_rods, r_sph = runner.run_grid([rods, spheres], a.lmp, a.out, a.np, force=a.force,
-                                    jobs=2 if lmp_args else 1, lmp_args=lmp_args)
+                                    jobs=1, lmp_args=lmp_args)
     png = os.path.join(a.out, "main_job.png")
     if plots:
         plots.fig_run(r_rods, png)
