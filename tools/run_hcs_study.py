@@ -9,12 +9,14 @@ are not run again. Writes the figures and report.rst into --doc.
   tools/run_hcs_study.py --n 32768 --np 16 --runs out/study-32k       # the paper's size
   tools/run_hcs_study.py --xi 1 3 --en 0.88 --n 300                    # a reduced grid
   tools/run_hcs_study.py --report-only                                 # figures from done runs
-  tools/run_hcs_study.py --lmp build-gpu/lmp --kokkos --jobs 4 --n 32768 --xi 1.5 2 3 4 \
+  tools/run_hcs_study.py --lmp build-gpu/lmp --kokkos --n 32768 --xi 1.5 2 3 4 \
       --en 0.88 0.96 --no-validation --runs out/study-32k-gpu     # the paper's size on one GPU
 
 --kokkos runs the /kk styles on one GPU (runner.KOKKOS_GPU_ARGS) and the sphere references with
-gran/hooke/history/kk (contacts sampled every 100 steps); --jobs runs several cases at once
-(they share the GPU, which one N = 32768 case does not fill).
+gran/hooke/history/kk (contacts sampled every 100 steps); --jobs runs several cases at once.
+On one GPU keep --jobs 1: processes on one GPU share it by time slices, and two N = 32768
+cases at once each ran about 10 times slower per step than one alone (an H100, 2026-12-25,
+doc/howto_hcs.rst section 6).
 
 Each run: elastic stage of 5 collisions per particle, then dissipation until
 T_tr/T_tr(0) < --tstop (default 0.04, i.e. tau ~ 4 for spheres).
@@ -87,6 +89,10 @@ def main(argv=None):
         done = [c for c in allc if os.path.exists(os.path.join(a.runs, c.name, "result.json"))]
         res = {c.name: analysis.load(os.path.join(a.runs, c.name, "result.json")) for c in done}
     else:
+        if a.jobs > 1 and (a.kokkos or "-k" in lmp_args):
+            print(f"note: --jobs {a.jobs} with Kokkos: the runs share a GPU by time slices "
+                  "unless each sees its own (CUDA_VISIBLE_DEVICES); on one GPU --jobs 1 is "
+                  "faster", flush=True)
         print(f"{len(allc)} cases in {a.runs} ({len(grid)} rods, {len(refs)} sphere references, "
               f"{len(val)} breakdown runs)", flush=True)
         res = {c.name: r for c, r in zip(allc, runner.run_grid(allc, a.lmp, a.runs, a.np, a.mpirun,
