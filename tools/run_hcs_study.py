@@ -89,7 +89,7 @@ def main(argv=None):
         done = [c for c in allc if os.path.exists(os.path.join(a.runs, c.name, "result.json"))]
         res = {c.name: analysis.load(os.path.join(a.runs, c.name, "result.json")) for c in done}
     else:
-        if a.jobs > 1 and (a.kokkos or "-k" in lmp_args):
+        if a.jobs > 1 and "-k" in lmp_args:
             print(f"note: --jobs {a.jobs} with Kokkos: the runs share a GPU by time slices "
                   "unless each sees its own (CUDA_VISIBLE_DEVICES); on one GPU --jobs 1 is "
                   "faster", flush=True)

@@ -52,7 +52,7 @@ def main(argv=None):
     print(f"main job: {rods.name} and {spheres.name} in {a.out}"
           + (f" (LAMMPS arguments {' '.join(lmp_args)})" if lmp_args else ""), flush=True)
     r_rods, r_sph = runner.run_grid([rods, spheres], a.lmp, a.out, a.np, force=a.force,
-                                    jobs=1, lmp_args=lmp_args)
+                                    lmp_args=lmp_args)
     png = os.path.join(a.out, "main_job.png")
     if plots:
         plots.fig_run(r_rods, png)

@@ -185,13 +185,13 @@ def run_lmp(lmp, infile, workdir, log="none", nprocs=1, mpirun=None, variables=N
 
 def check_ranks(out, logpath, nprocs, cmd=()):
     """Raises RuntimeError unless every `Loop time of ... on N procs` line of the run (screen
-    output, else the log) has N = nprocs. A LAMMPS built without MPI under mpirun runs nprocs
+    output and log) has N = nprocs. A LAMMPS built without MPI under mpirun runs nprocs
     identical serial copies, whose dumps agree with a 1-rank run whatever the code does."""
     text = out
     if logpath and os.path.exists(logpath):
         with open(logpath) as f:
             text += f.read()
-    procs = {int(n) for n in re.findall(r"^Loop time of \S+ on (\d+) procs", text, re.M)}
+    procs = {t["procs"] for t in lammpslog.loop_times(text)}
     if procs and procs != {nprocs}:
         raise RuntimeError(f"{nprocs} ranks asked, but the run reports {sorted(procs)} "
                            f"(a LAMMPS built without MPI?): {' '.join(cmd)}")

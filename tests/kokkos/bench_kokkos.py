@@ -58,16 +58,12 @@ def kernel_label(name):
     kind = re.search(r"Kokkos::Impl::(Parallel\w+|ParallelScan\w*)", name)
     parts = [cls[0] if cls else None, tag[0] if tag else None]
     label = " ".join(p for p in parts if p)
-    if not label:
-        # Kokkos's own kernels (view fill, copy, init) and functors outside LAMMPS_NS: the
-        # functor's class without namespaces, so that each keeps a row of its own
-        m = re.search(r"Parallel(For|Reduce|Scan)\w*<\s*(?:const\s+)?((?:\w+::)*\w+)", name)
-        if m:
-            kind = kind or re.search(r"(Parallel\w+)", m.group(0))
-            label = m.group(2).split("::")[-1]
-        else:
-            label = name[:70]
-    return (kind.group(1) + " " if kind else "") + label
+    # Kokkos's own kernels (view fill, copy, init) and functors outside LAMMPS_NS: the
+    # functor's class without namespaces, so that each keeps a row of its own
+    functor = re.search(r"(Parallel(?:For|Reduce|Scan)\w*)<\s*(?:const\s+)?(?:\w+::)*(\w+)", name)
+    if not label and functor:
+        return f"{kind.group(1) if kind else functor.group(1)} {functor.group(2)}"
+    return (kind.group(1) + " " if kind else "") + (label or name[:70])
 
 
 def ncu_split(lmp, workdir, kk, neigh, n, steps, style, stats):
