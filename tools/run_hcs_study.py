@@ -9,25 +9,27 @@ are not run again. Writes the figures and report.rst into --doc.
   tools/run_hcs_study.py --n 32768 --np 16 --runs out/study-32k       # the paper's size
   tools/run_hcs_study.py --xi 1 3 --en 0.88 --n 300                    # a reduced grid
   tools/run_hcs_study.py --report-only                                 # figures from done runs
-  tools/run_hcs_study.py --lmp build-gpu/lmp --kokkos --n 32768 --xi 1.5 2 3 4 \
-      --en 0.88 0.96 --no-validation --runs out/study-32k-gpu     # the paper's size on one GPU
+  tools/run_hcs_study.py --lmp build-gpu/lmp --kokkos --mps --jobs 5 --n 32768 \
+      --xi 1.5 2 3 4 --en 0.88 0.96 --no-validation --runs out/study-32k-gpu   # on one GPU
 
 --kokkos runs the /kk styles on one GPU (runner.KOKKOS_GPU_ARGS) and the sphere references with
 gran/hooke/history/kk (contacts sampled every 100 steps); --jobs runs several cases at once.
-On one GPU keep --jobs 1: processes on one GPU share it by time slices, and two N = 32768
-cases at once each ran about 10 times slower per step than one alone (an H100, 2026-12-25,
-doc/howto_hcs.rst section 6).
+Several cases on one GPU need --mps (a CUDA MPS daemon for the grid, tools/hcs/mps.py):
+without it processes on one GPU share it by time slices, and two N = 32768 cases at once each
+ran about 10 times slower per step than one alone; under MPS four at once each took 1.1 times
+as long as one alone (an H100, 2026-12-25, doc/howto_hcs.rst section 6).
 
 Each run: elastic stage of 5 collisions per particle, then dissipation until
 T_tr/T_tr(0) < --tstop (default 0.04, i.e. tau ~ 4 for spheres).
 """
 import argparse
+import contextlib
 import os
 import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from hcs import analysis, runner  # noqa: E402
+from hcs import analysis, mps, runner  # noqa: E402
 
 try:    # a GPU machine may lack matplotlib: run there, draw here with --report-only
     from hcs import report  # noqa: E402
@@ -71,6 +73,9 @@ def main(argv=None):
     p.add_argument("--jobs", type=int, default=1, help="cases run at the same time")
     p.add_argument("--kokkos", action="store_true",
                    help="the /kk styles on one GPU: " + " ".join(runner.KOKKOS_GPU_ARGS))
+    p.add_argument("--mps", action="store_true",
+                   help="run the cases under a CUDA MPS daemon of their own (with --kokkos "
+                        "and --jobs > 1 on one GPU: side by side instead of time slices)")
     p.add_argument("--lmp-args", default="",
                    help="other LAMMPS command-line arguments (replace those of --kokkos)")
     p.add_argument("--runs", default=os.path.join(runner.ROOT, "out", "study"))
@@ -89,14 +94,16 @@ def main(argv=None):
         done = [c for c in allc if os.path.exists(os.path.join(a.runs, c.name, "result.json"))]
         res = {c.name: analysis.load(os.path.join(a.runs, c.name, "result.json")) for c in done}
     else:
-        if a.jobs > 1 and "-k" in lmp_args:
+        if a.jobs > 1 and "-k" in lmp_args and not a.mps:
             print(f"note: --jobs {a.jobs} with Kokkos: the runs share a GPU by time slices "
-                  "unless each sees its own (CUDA_VISIBLE_DEVICES); on one GPU --jobs 1 is "
-                  "faster", flush=True)
+                  "unless each sees its own (CUDA_VISIBLE_DEVICES); on one GPU add --mps or "
+                  "keep --jobs 1", flush=True)
         print(f"{len(allc)} cases in {a.runs} ({len(grid)} rods, {len(refs)} sphere references, "
               f"{len(val)} breakdown runs)", flush=True)
-        res = {c.name: r for c, r in zip(allc, runner.run_grid(allc, a.lmp, a.runs, a.np, a.mpirun,
-                                                              a.force, a.jobs, lmp_args))}
+        with mps.daemon() if a.mps else contextlib.nullcontext():
+            results = runner.run_grid(allc, a.lmp, a.runs, a.np, a.mpirun, a.force, a.jobs,
+                                      lmp_args)
+        res = {c.name: r for c, r in zip(allc, results)}
     if report is None:
         print(f"no figures or report ({NO_REPORT}): the results are in {a.runs}; run this again "
               "with --report-only where matplotlib is")
@@ -112,14 +119,26 @@ def main(argv=None):
     if all(c.name in res for c in val) and val:
         extra["modes"] = [("e=0.5 eta=0.2 (clusters)", res[val[0].name]),
                           ("e=0.96 eta=0.2 (control)", res[val[1].name])]
-    made = report.figures(grid_res, a.doc, extra)
+    # the figures read each run's series (PREFIX.temps); a run copied back as result.json
+    # alone still has its numbers, so the report then has the tables without figures
+    no_series = [r["name"] for r in res.values() if not os.path.exists(r["prefix"] + ".temps")]
+    if no_series:
+        print(f"no figures: {len(no_series)} runs lack their series file (PREFIX.temps): "
+              + ", ".join(no_series), flush=True)
+        made = []
+        os.makedirs(a.doc, exist_ok=True)
+    else:
+        made = report.figures(grid_res, a.doc, extra)
     wall = sum(r.get("wall_s", 0) for r in res.values())
     head = (f"Grid: xi = {' '.join(f'{x:g}' for x in a.xi)}; e_n = "
             f"{' '.join(f'{e:g}' for e in a.en)}; N = {a.n}; v_th = {a.vth} m/s; stop at "
             f"T_tr/T_tr(0) < {a.tstop}; damping {a.damping}; {a.np} MPI rank(s)"
-            + (f", LAMMPS arguments {' '.join(lmp_args)}, {a.jobs} runs at a time" if lmp_args
-               else "") +
-            f". LAMMPS wall time of the runs: {wall / 60:.1f} min.")
+            + (f", LAMMPS arguments {' '.join(lmp_args)}" if lmp_args else "")
+            + (f", {a.jobs} runs at a time" if a.jobs > 1 or lmp_args else "")
+            + (" under CUDA MPS" if a.mps else "") +
+            f". LAMMPS wall time of the runs: {wall / 60:.1f} min."
+            + (f" No figures: the series files (PREFIX.temps) of {len(no_series)} runs are "
+               "missing." if no_series else ""))
     extra_text = ""
     if "modes" in extra:
         rc, rn = extra["modes"][0][1], extra["modes"][1][1]

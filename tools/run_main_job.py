@@ -11,14 +11,17 @@ OUT/summary.txt. Runs in about 1-2 minutes on one core of a 2-core machine. --ko
 /kk styles on one GPU, the spheres with LAMMPS's gran/hooke/history/kk. The two cases run one
 after the other: two LAMMPS processes on one GPU share it by time slices (run at once, each
 took about 3.9 ms per step on an H100, against 0.38 ms for in.hcs alone; doc/howto_hcs.rst).
+--mps runs them at once under a CUDA MPS daemon of their own (tools/hcs/mps.py), where they
+run side by side.
 """
 import argparse
+import contextlib
 import os
 import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from hcs import runner  # noqa: E402
+from hcs import mps, runner  # noqa: E402
 from hcs_analyze import summary  # noqa: E402
 
 try:    # a GPU machine may lack matplotlib: the runs and the summary need only numpy
@@ -38,6 +41,8 @@ def main(argv=None):
     p.add_argument("--force", action="store_true", help="rerun finished cases")
     p.add_argument("--kokkos", action="store_true",
                    help="the /kk styles on one GPU: " + " ".join(runner.KOKKOS_GPU_ARGS))
+    p.add_argument("--mps", action="store_true",
+                   help="both cases at once under a CUDA MPS daemon (one GPU)")
     p.add_argument("--lmp-args", default="", help="other LAMMPS command-line arguments")
     a = p.parse_args(argv)
     lmp_args = a.lmp_args.split() or (runner.KOKKOS_GPU_ARGS if a.kokkos else [])
@@ -50,9 +55,11 @@ def main(argv=None):
     sph = dict(pair="gran/hooke/history", cevery=100) if a.kokkos else {}
     spheres = runner.Case("granular-spheres", a.n, 1.0, a.en, **common, **sph)
     print(f"main job: {rods.name} and {spheres.name} in {a.out}"
-          + (f" (LAMMPS arguments {' '.join(lmp_args)})" if lmp_args else ""), flush=True)
-    r_rods, r_sph = runner.run_grid([rods, spheres], a.lmp, a.out, a.np, force=a.force,
-                                    lmp_args=lmp_args)
+          + (f" (LAMMPS arguments {' '.join(lmp_args)})" if lmp_args else "")
+          + (", both at once under CUDA MPS" if a.mps else ""), flush=True)
+    with mps.daemon() if a.mps else contextlib.nullcontext():
+        r_rods, r_sph = runner.run_grid([rods, spheres], a.lmp, a.out, a.np, force=a.force,
+                                        jobs=2 if a.mps else 1, lmp_args=lmp_args)
     png = os.path.join(a.out, "main_job.png")
     if plots:
         plots.fig_run(r_rods, png)

@@ -6,8 +6,14 @@ and the peak GPU memory seen by nvidia-smi during it. With --ncu n:steps it also
 kernel of one short run per case at N = n^3 with Nsight Compute (ncu, gpu__time_duration.sum)
 and prints the split per time step.
 
+A size n:s1/s2 runs each case for s1 and for s2 steps and also prints the marginal cost of a
+step, (loop(s2) - loop(s1)) / (s2 - s1), and the fixed cost of the run, which the loop time of
+one run includes: LAMMPS's Kokkos Verlet copies every field the device modified to the host at
+the last step's output, so a short run at large N overstates the time per step. --ncu
+n:s1/s2 likewise splits the kernels of s2 - s1 steps, without the setup's kernels.
+
   bench_kokkos.py --lmp build/lmp --workdir DIR [--sizes 32:2000,64:1000,128:400,200:200]
-                  [--ncu 64:100] [--stats]
+                  [--ncu 64:100] [--stats] [--np 2 --mpirun mpirun]
 """
 import argparse
 import collections
@@ -61,6 +67,12 @@ def kernel_label(name):
     # Kokkos's own kernels (view fill, copy, init) and functors outside LAMMPS_NS: the
     # functor's class without namespaces, so that each keeps a row of its own
     functor = re.search(r"(Parallel(?:For|Reduce|Scan)\w*)<\s*(?:const\s+)?(?:\w+::)*(\w+)", name)
+    # a lambda (this package's comm kernels): the function it is written in; nvcc names a
+    # device lambda __nv_dl_wrapper_t<__nv_dl_tag<..., &FUNCTION<...>, n>, ...>
+    outer = (re.search(r"__nv_dl_tag<.*?\),\s*&(?:\(anonymous namespace\)::|\w+::)*(\w+)", name)
+             or re.search(r"(\w+)(?:<[^<>()]*>)?\([^()]*\)(?:\s*const)?::[{\[]lambda", name))
+    if not label and outer:
+        return f"{kind.group(1) if kind else 'ParallelFor'} lambda in {outer.group(1)}"
     if not label and functor:
         return f"{kind.group(1) if kind else functor.group(1)} {functor.group(2)}"
     return (kind.group(1) + " " if kind else "") + (label or name[:70])
@@ -97,6 +109,15 @@ def ncu_split(lmp, workdir, kk, neigh, n, steps, style, stats):
     return out
 
 
+def parse_size(spec):
+    """'n:steps' or 'n:s1/s2' (two runs, s1 < s2): n and the step counts."""
+    n, steps = spec.split(':')
+    counts = [int(c) for c in steps.split('/')]
+    if len(counts) > 2 or counts != sorted(set(counts)):
+        raise SystemExit(f'bad size {spec!r}: n:steps or n:s1/s2 with s1 < s2')
+    return int(n), counts
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--lmp', required=True)
@@ -106,6 +127,8 @@ def main():
     ap.add_argument('--ncu', default=None, help='n:steps of the per-kernel split (ncu)')
     ap.add_argument('--stats', action='store_true',
                     help='rods count their contacts (compute contacts/spherocyl)')
+    ap.add_argument('--np', type=int, default=1, help='MPI ranks (all on the one GPU)')
+    ap.add_argument('--mpirun', default=shutil.which('mpirun'))
     a = ap.parse_args()
     a.lmp = os.path.abspath(a.lmp)
     kk = tl.kokkos_args(a.lmp)
@@ -124,31 +147,56 @@ def main():
     print(f'GPU memory in use before the runs: {base} MiB')
     print(f'{"style":7s} {"neigh":5s} {"N":>9s} {"steps":>6s} {"loop s":>9s} '
           f'{"ms/step":>9s} {"particle-steps/s":>17s} {"peak MiB":>9s}')
+    marginal = []
     for size in a.sizes.split(','):
-        n, steps = map(int, size.split(':'))
+        n, counts = parse_size(size)
         for case in a.cases.split(','):
             style, neigh = case.split(':')
-            log = f'log.bench.{style}.{neigh}.{n}'
-            mon = GpuMemory()
-            mon.start()
-            tl.run_lmp(a.lmp, 'in.kk_gas', a.workdir, log=log, echo='none', timeout=1800,
-                       extra=kk + ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off'],
-                       variables={'n': n, 'steps': steps, 'style': style,
-                                  'stats': int(a.stats)})
-            mon.stop = True
-            mon.join()
-            t, s, natoms = loop_time(os.path.join(a.workdir, log))
-            print(f'{style:7s} {neigh:5s} {natoms:9d} {s:6d} {t:9.3f} {1e3 * t / s:9.3f} '
-                  f'{natoms * s / t:17.4e} {mon.peak:9d}', flush=True)
+            loops = []
+            for steps in counts:
+                log = f'log.bench.{style}.{neigh}.{n}.{steps}'
+                mon = GpuMemory()
+                mon.start()
+                tl.run_lmp(a.lmp, 'in.kk_gas', a.workdir, log=log, echo='none', timeout=1800,
+                           nprocs=a.np, mpirun=a.mpirun,
+                           extra=kk + ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off'],
+                           variables={'n': n, 'steps': steps, 'style': style,
+                                      'stats': int(a.stats)})
+                mon.stop = True
+                mon.join()
+                t, s, natoms = loop_time(os.path.join(a.workdir, log))
+                loops.append((s, t))
+                print(f'{style:7s} {neigh:5s} {natoms:9d} {s:6d} {t:9.3f} {1e3 * t / s:9.3f} '
+                      f'{natoms * s / t:17.4e} {mon.peak:9d}', flush=True)
+            if len(loops) == 2:
+                (s1, t1), (s2, t2) = loops
+                step = (t2 - t1) / (s2 - s1)
+                marginal.append((style, neigh, natoms, s1, s2, step, t1 - s1 * step))
+    if marginal:
+        print(f'\nmarginal cost of a step (from two step counts; fixed = the rest of a run)\n'
+              f'{"style":7s} {"neigh":5s} {"N":>9s} {"steps":>10s} {"ms/step":>9s} '
+              f'{"particle-steps/s":>17s} {"fixed s":>8s}')
+        for style, neigh, natoms, s1, s2, step, fixed in marginal:
+            print(f'{style:7s} {neigh:5s} {natoms:9d} {f"{s1}/{s2}":>10s} {1e3 * step:9.3f} '
+                  f'{natoms / step:17.4e} {fixed:8.3f}')
     if a.ncu:
-        n, steps = map(int, a.ncu.split(':'))
+        n, counts = parse_size(a.ncu)
         for case in a.cases.split(','):
             style, neigh = case.split(':')
-            split = ncu_split(a.lmp, a.workdir, kk, neigh, n, steps, style, int(a.stats))
-            if not split:
+            runs = [ncu_split(a.lmp, a.workdir, kk, neigh, n, steps, style, int(a.stats))
+                    for steps in counts]
+            if not all(runs):
                 continue
+            if len(runs) == 2:    # the kernels of the s2 - s1 extra steps alone
+                steps = counts[1] - counts[0]
+                split = {k: (v[0] - runs[0].get(k, (0, 0.0))[0], v[1] - runs[0].get(k, (0, 0.0))[1])
+                         for k, v in runs[1].items()}
+                what = f'steps {counts[0] + 1}-{counts[1]} (the difference of two runs)'
+            else:
+                steps, split = counts[0], runs[0]
+                what = f'{steps} steps (+ setup)'
             total = sum(v[1] for v in split.values())
-            print(f'\nper-kernel GPU time, {style} {neigh}, N = {n ** 3}, {steps} steps (+ setup), '
+            print(f'\nper-kernel GPU time, {style} {neigh}, N = {n ** 3}, {what}, '
                   f'ncu gpu__time_duration.sum: {total / steps:.4f} ms/step in kernels')
             rows = sorted(split.items(), key=lambda kv: -kv[1][1])[:14]
             w = max(len('kernel'), *(len(label) for label, _ in rows))  # labels are not cut
