@@ -208,6 +208,28 @@ def run_script(a, script, name, nprocs=1, variables=None, **kw):
                    variables=variables, screen=True, **kw)
 
 
+# ---- stand-ins ---------------------------------------------------------------------------------
+
+# nvidia-cuda-mps-control for tests on machines without a GPU: it logs each call (its
+# arguments, the pipe directory, a command read on stdin) to $STUB_LOG, makes the daemon's
+# control pipe for -d and removes it for quit
+MPS_CONTROL_STUB = """#!/bin/sh
+echo "args=$* pipe=$CUDA_MPS_PIPE_DIRECTORY" >> "$STUB_LOG"
+if [ "$1" = -d ]; then touch "$CUDA_MPS_PIPE_DIRECTORY/control"; exit 0; fi
+read cmd
+echo "stdin=$cmd" >> "$STUB_LOG"
+[ "$cmd" = quit ] && rm -f "$CUDA_MPS_PIPE_DIRECTORY/control"
+exit 0
+"""
+
+
+def write_executable(path, text):
+    with open(path, "w") as f:
+        f.write(text)
+    os.chmod(path, os.stat(path).st_mode | 0o100)
+    return path
+
+
 # ---- comparisons -----------------------------------------------------------------------------
 
 def max_rel_diff(a, b, floor=1e-300):

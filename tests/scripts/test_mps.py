@@ -6,7 +6,6 @@ block see that directory, the daemon is told to quit when the block ends (also w
 an error), the caller's environment comes back unchanged, a daemon already running is used
 instead of a second one, and a missing control program is a clear error."""
 import os
-import stat
 import subprocess
 import sys
 
@@ -14,23 +13,11 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import spherocyl_testlib as tl  # noqa: E402
 from hcs import mps  # noqa: E402
 
-STUB = """#!/bin/sh
-echo "args=$* pipe=$CUDA_MPS_PIPE_DIRECTORY" >> "$STUB_LOG"
-if [ "$1" = -d ]; then touch "$CUDA_MPS_PIPE_DIRECTORY/control"; exit 0; fi
-read cmd
-echo "stdin=$cmd" >> "$STUB_LOG"
-[ "$cmd" = quit ] && rm -f "$CUDA_MPS_PIPE_DIRECTORY/control"
-exit 0
-"""
-
 a = tl.parse_args(need_lmp=False)
 c = tl.Checks()
 bindir = os.path.join(a.workdir, "bin")
 os.makedirs(bindir, exist_ok=True)
-stub = os.path.join(bindir, mps.CONTROL)
-with open(stub, "w") as f:
-    f.write(STUB)
-os.chmod(stub, os.stat(stub).st_mode | stat.S_IXUSR)
+tl.write_executable(os.path.join(bindir, mps.CONTROL), tl.MPS_CONTROL_STUB)
 log = os.path.join(a.workdir, "stub.log")
 os.environ["STUB_LOG"] = log
 os.environ["PATH"] = bindir + os.pathsep + os.environ["PATH"]

@@ -8,7 +8,6 @@ copied back as result.json alone (no series file) writes the report's tables wit
 and names the runs that lack their series."""
 import os
 import shutil
-import stat
 import subprocess
 import sys
 
@@ -16,12 +15,6 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import spherocyl_testlib as tl  # noqa: E402
 from hcs import mps  # noqa: E402
 
-STUB = """#!/bin/sh
-echo "args=$* pipe=$CUDA_MPS_PIPE_DIRECTORY" >> "$STUB_LOG"
-if [ "$1" = -d ]; then touch "$CUDA_MPS_PIPE_DIRECTORY/control"; exit 0; fi
-read cmd
-echo "stdin=$cmd" >> "$STUB_LOG"
-"""
 # a stand-in lmp: notes whether an MPS pipe was set for it, then runs the real one
 WRAP = """#!/bin/sh
 echo "lmp pipe=$CUDA_MPS_PIPE_DIRECTORY" >> "$STUB_LOG"
@@ -34,11 +27,8 @@ study = os.path.join(tl.ROOT, "tools", "run_hcs_study.py")
 bindir = os.path.join(a.workdir, "bin")
 shutil.rmtree(a.workdir, ignore_errors=True)
 os.makedirs(bindir)
-for name, text in ((mps.CONTROL, STUB), ("lmp", WRAP.format(lmp=a.lmp))):
-    path = os.path.join(bindir, name)
-    with open(path, "w") as f:
-        f.write(text)
-    os.chmod(path, os.stat(path).st_mode | stat.S_IXUSR)
+tl.write_executable(os.path.join(bindir, mps.CONTROL), tl.MPS_CONTROL_STUB)
+tl.write_executable(os.path.join(bindir, "lmp"), WRAP.format(lmp=a.lmp))
 log = os.path.join(a.workdir, "stub.log")
 env = dict(os.environ, STUB_LOG=log, PATH=bindir + os.pathsep + os.environ["PATH"])
 for k in mps.ENV:
