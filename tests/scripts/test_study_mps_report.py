@@ -5,7 +5,8 @@ with --mps --jobs 2 the two cases run inside one MPS daemon's block (a stand-in
 nvidia-cuda-mps-control that logs how it is called: started once with -d, told to quit once,
 every LAMMPS run started while it ran), and the report has the figures; --report-only of runs
 copied back as result.json alone (no series file) writes the report's tables without figures
-and names the runs that lack their series."""
+and names the runs that lack their series. Without matplotlib (CI's stage-2 root) the study
+must say that it wrote no report, and the report checks are left out."""
 import os
 import shutil
 import subprocess
@@ -49,6 +50,13 @@ lmps = [x for x in calls if x.startswith("lmp ")]
 c.check(len(lmps) == 2 and all(x == f"lmp pipe={pipe}" for x in lmps)
         and calls.index(lmps[0]) > calls.index(starts[0]),
         f"both LAMMPS runs started inside the daemon's block with its pipe: {lmps}")
+try:    # the report needs matplotlib (CI's stage-2 root has none: the study then says so)
+    import matplotlib  # noqa: F401
+except ImportError:
+    c.check("no figures or report" in r.stdout,
+            f"without matplotlib the study says it wrote no report: {r.stdout[-300:]}")
+    print("matplotlib missing: the report checks are left out")
+    c.exit()
 report = os.path.join(doc, "report.rst")
 text = open(report).read() if os.path.exists(report) else ""
 c.check(".. image:: fig2_cooling.png" in text and "under CUDA MPS" in text
