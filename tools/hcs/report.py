@@ -102,7 +102,7 @@ def checks_text(results):
         dd = [r for r in rods if r["en"] == en and r["xi"] > 1.5 and "delta_max_abs" in r]
         if dd:
             worst = max(dd, key=lambda r: r["delta_max_abs"])
-            out.append(f"* e_n = {en:g}, xi > 1.5: max |Delta(tau)| = {worst['delta_max_abs']:.3f}"
+            out.append(f"* e_n = {en:g}, xi > 1.5: max abs Delta(tau) = {worst['delta_max_abs']:.3f}"
                        f" (xi {worst['xi']:g}, up to tau = {worst['tau_end']:.2f}; "
                        f"{'below' if worst['delta_max_abs'] < 0.1 else 'ABOVE'} 10 %)")
     flagged = [r["name"] for r in results if r["breakdown"].get("end") is not None]
