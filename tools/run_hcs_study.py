@@ -23,7 +23,6 @@ Each run: elastic stage of 5 collisions per particle, then dissipation until
 T_tr/T_tr(0) < --tstop (default 0.04, i.e. tau ~ 4 for spheres).
 """
 import argparse
-import contextlib
 import os
 import sys
 import time
@@ -100,7 +99,7 @@ def main(argv=None):
                   "keep --jobs 1", flush=True)
         print(f"{len(allc)} cases in {a.runs} ({len(grid)} rods, {len(refs)} sphere references, "
               f"{len(val)} breakdown runs)", flush=True)
-        with mps.daemon() if a.mps else contextlib.nullcontext():
+        with mps.daemon(enabled=a.mps):
             results = runner.run_grid(allc, a.lmp, a.runs, a.np, a.mpirun, a.force, a.jobs,
                                       lmp_args)
         res = {c.name: r for c, r in zip(allc, results)}

@@ -15,7 +15,6 @@ took about 3.9 ms per step on an H100, against 0.38 ms for in.hcs alone; doc/how
 run side by side.
 """
 import argparse
-import contextlib
 import os
 import sys
 import time
@@ -57,7 +56,7 @@ def main(argv=None):
     print(f"main job: {rods.name} and {spheres.name} in {a.out}"
           + (f" (LAMMPS arguments {' '.join(lmp_args)})" if lmp_args else "")
           + (", both at once under CUDA MPS" if a.mps else ""), flush=True)
-    with mps.daemon() if a.mps else contextlib.nullcontext():
+    with mps.daemon(enabled=a.mps):
         r_rods, r_sph = runner.run_grid([rods, spheres], a.lmp, a.out, a.np, force=a.force,
                                         jobs=2 if a.mps else 1, lmp_args=lmp_args)
     png = os.path.join(a.out, "main_job.png")

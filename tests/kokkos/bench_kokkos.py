@@ -189,8 +189,10 @@ def main():
                 continue
             if len(runs) == 2:    # the kernels of the s2 - s1 extra steps alone
                 steps = counts[1] - counts[0]
-                split = {k: (v[0] - runs[0].get(k, (0, 0.0))[0], v[1] - runs[0].get(k, (0, 0.0))[1])
-                         for k, v in runs[1].items()}
+                split = {}
+                for k, (cnt, ms) in runs[1].items():
+                    cnt0, ms0 = runs[0].get(k, (0, 0.0))
+                    split[k] = (cnt - cnt0, ms - ms0)
                 what = f'steps {counts[0] + 1}-{counts[1]} (the difference of two runs)'
             else:
                 steps, split = counts[0], runs[0]

@@ -4,7 +4,8 @@
 called): the daemon starts in a pipe directory of its own, the processes started inside the
 block see that directory, the daemon is told to quit when the block ends (also when it ends in
 an error), the caller's environment comes back unchanged, a daemon already running is used
-instead of a second one, and a missing control program is a clear error."""
+instead of a second one, enabled=False does nothing, and a missing control program is a clear
+error."""
 import os
 import subprocess
 import sys
@@ -46,6 +47,9 @@ c.check(all(k not in os.environ for k in mps.ENV) and not os.path.exists(pipe),
         "the environment is restored and the pipe directory removed")
 
 os.remove(log)
+with mps.daemon(enabled=False) as off:
+    c.check(off is None and not calls() and mps.ENV[0] not in os.environ,
+            "enabled=False (no --mps): no daemon, no pipe directory")
 try:
     with mps.daemon() as pipe:
         raise ValueError("a failed run")

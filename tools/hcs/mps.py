@@ -8,7 +8,8 @@ MPS daemon their kernels run side by side: four N = 32768 rod gases at once each
 daemon() starts nvidia-cuda-mps-control in a pipe directory of its own, exports that
 directory (CUDA_MPS_PIPE_DIRECTORY) to the processes started inside the block, and stops the
 daemon when the block ends, also on an error. Inside a block of a daemon that is already running
-(the caller's CUDA_MPS_PIPE_DIRECTORY holds its control pipe) it starts none."""
+(the caller's CUDA_MPS_PIPE_DIRECTORY holds its control pipe) it starts none; with
+enabled=False it does nothing (the callers' --mps switch)."""
 import contextlib
 import os
 import shutil
@@ -26,9 +27,10 @@ def running():
 
 
 @contextlib.contextmanager
-def daemon(control=CONTROL):
-    if running():
-        yield running()
+def daemon(control=CONTROL, enabled=True):
+    already = running()
+    if already or not enabled:
+        yield already
         return
     exe = shutil.which(control)
     if exe is None:
