@@ -13,7 +13,14 @@ the last step's output, so a short run at large N overstates the time per step. 
 n:s1/s2 likewise splits the kernels of s2 - s1 steps, without the setup's kernels.
 
   bench_kokkos.py --lmp build/lmp --workdir DIR [--sizes 32:2000,64:1000,128:400,200:200]
-                  [--ncu 64:100] [--stats] [--np 2 --mpirun mpirun]
+                  [--ncu 64:100] [--stats] [--np 2 --mpirun mpirun] [--var sort=0]
+
+Every run first scrambles in.kk_gas's lattice with --warm steps (default 1000) of a hot run, then
+starts the measured run from T0 (its Loop line is the one read). From the bare lattice the rods
+(neighbor cutoff 55 mm, lattice spacing 62.5 mm) have almost no listed pairs for the first
+thousand steps and the gas's 1.3 per rod only after some 10^4, so --warm 0 times a nearly
+pair-free gas that the paper's gas never is. --var NAME=VALUE sets any other index variable of
+in.kk_gas for every run, e.g. sort=0 switches off LAMMPS's atom sort (default every 1000 steps).
 """
 import argparse
 import collections
@@ -78,7 +85,7 @@ def kernel_label(name):
     return (kind.group(1) + " " if kind else "") + (label or name[:70])
 
 
-def ncu_split(lmp, workdir, kk, neigh, n, steps, style, stats):
+def ncu_split(lmp, workdir, kk, neigh, n, steps, style, stats, extra_vars):
     """Per-kernel GPU time of one run (ncu --csv --page raw): {label: (launches, total ms)}."""
     ncu = shutil.which('ncu')
     if ncu is None:
@@ -87,7 +94,8 @@ def ncu_split(lmp, workdir, kk, neigh, n, steps, style, stats):
            '--kernel-name-base', 'demangled', lmp, '-in', 'in.kk_gas', '-log', 'none',
            '-screen', 'none', '-echo', 'none'] + kk + \
         ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off', '-var', 'n', str(n), '-var', 'steps',
-         str(steps), '-var', 'style', style, '-var', 'stats', str(stats)]
+         str(steps), '-var', 'style', style, '-var', 'stats', str(stats)] + \
+        [w for k, v in extra_vars.items() for w in ('-var', k, str(v))]
     r = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=1800)
     text = r.stdout[r.stdout.find('"ID"'):] if '"ID"' in r.stdout else ''
     rows = list(csv.reader(io.StringIO(text)))
@@ -129,7 +137,16 @@ def main():
                     help='rods count their contacts (compute contacts/spherocyl)')
     ap.add_argument('--np', type=int, default=1, help='MPI ranks (all on the one GPU)')
     ap.add_argument('--mpirun', default=shutil.which('mpirun'))
+    ap.add_argument('--warm', type=int, default=1000,
+                    help='steps of the hot run that scrambles the lattice before each run')
+    ap.add_argument('--var', action='append', default=[], metavar='NAME=VALUE',
+                    help='an index variable of in.kk_gas for every run (repeatable)')
     a = ap.parse_args()
+    extra_vars = dict(v.split('=', 1) for v in a.var)
+    if any(k in ('n', 'steps', 'style', 'stats', 'warm') for k in extra_vars):
+        raise SystemExit('--var cannot set n, steps, style, stats or warm: use --sizes, '
+                         '--cases, --stats, --warm')
+    extra_vars['warm'] = a.warm
     a.lmp = os.path.abspath(a.lmp)
     kk = tl.kokkos_args(a.lmp)
     if kk is None:
@@ -145,6 +162,7 @@ def main():
     except OSError:
         base = 'n/a (no nvidia-smi)'
     print(f'GPU memory in use before the runs: {base} MiB')
+    print('in.kk_gas variables: ' + ' '.join(f'{k}={v}' for k, v in extra_vars.items()))
     print(f'{"style":7s} {"neigh":5s} {"N":>9s} {"steps":>6s} {"loop s":>9s} '
           f'{"ms/step":>9s} {"particle-steps/s":>17s} {"peak MiB":>9s}')
     marginal = []
@@ -161,7 +179,7 @@ def main():
                            nprocs=a.np, mpirun=a.mpirun,
                            extra=kk + ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off'],
                            variables={'n': n, 'steps': steps, 'style': style,
-                                      'stats': int(a.stats)})
+                                      'stats': int(a.stats), **extra_vars})
                 mon.stop = True
                 mon.join()
                 t, s, natoms = loop_time(os.path.join(a.workdir, log))
@@ -183,8 +201,8 @@ def main():
         n, counts = parse_size(a.ncu)
         for case in a.cases.split(','):
             style, neigh = case.split(':')
-            runs = [ncu_split(a.lmp, a.workdir, kk, neigh, n, steps, style, int(a.stats))
-                    for steps in counts]
+            runs = [ncu_split(a.lmp, a.workdir, kk, neigh, n, steps, style, int(a.stats),
+                              extra_vars) for steps in counts]
             if not all(runs):
                 continue
             if len(runs) == 2:    # the kernels of the s2 - s1 extra steps alone
@@ -192,7 +210,8 @@ def main():
                 split = {}
                 for k, (cnt, ms) in runs[1].items():
                     cnt0, ms0 = runs[0].get(k, (0, 0.0))
-                    split[k] = (cnt - cnt0, ms - ms0)
+                    if cnt > cnt0:    # kernels of the setup alone differ by noise only
+                        split[k] = (cnt - cnt0, ms - ms0)
                 what = f'steps {counts[0] + 1}-{counts[1]} (the difference of two runs)'
             else:
                 steps, split = counts[0], runs[0]
