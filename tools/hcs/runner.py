@@ -38,6 +38,11 @@ class Case:
         self.tstop = tstop    # stop once T_tr/T_tr(0) < tstop (0: run tcool Haff times)
         self.pair, self.cevery = pair, cevery
 
+    def work(self):
+        """Relative cost of the run, to start the longest first: steps scale as the Haff time,
+        t0 ~ 1/(1 - e_n^2), and each step as N."""
+        return self.n / max(1.0 - self.en**2, 1e-6)
+
     @property
     def name(self):
         base = f"{self.kind}_xi{self.xi:g}_en{self.en:g}_N{self.n}_s{self.seed}"
@@ -108,7 +113,8 @@ def run_case(case, lmp, root, np_=1, mpirun="/usr/bin/mpirun", force=False, quie
 def run_grid(cases, lmp, root, np_=1, mpirun="/usr/bin/mpirun", force=False, jobs=1,
              lmp_args=()):
     """Run all cases (resumable), jobs of them at a time, with a progress line per case;
-    returns the results in the order of cases."""
+    returns the results in the order of cases. With jobs > 1 the costliest cases start first
+    (Case.work), so that the grid does not end with one long run alone."""
     t_all = time.time()
     todo = []
     for k, case in enumerate(cases):
@@ -126,6 +132,8 @@ def run_grid(cases, lmp, root, np_=1, mpirun="/usr/bin/mpirun", force=False, job
         results = [one(c) for c in todo]
     else:
         with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-            results = list(pool.map(one, todo))
+            futures = {k: pool.submit(one, todo[k])
+                       for k in sorted(range(len(todo)), key=lambda k: -todo[k].work())}
+            results = [futures[k].result() for k in range(len(todo))]
     sys.stdout.flush()
     return results
