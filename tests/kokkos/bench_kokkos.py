@@ -11,6 +11,11 @@ step, (loop(s2) - loop(s1)) / (s2 - s1), and the fixed cost of the run, which th
 one run includes: LAMMPS's Kokkos Verlet copies every field the device modified to the host at
 the last step's output, so a short run at large N overstates the time per step. --ncu
 n:s1/s2 likewise splits the kernels of s2 - s1 steps, without the setup's kernels.
+--ncu-detail REGEX[,REGEX...] profiles, for each REGEX in a run of its own, the last launches of
+the kernels whose names match it (in the first size's longest run; a REGEX should match one
+kernel a step, since the launches to skip are counted in steps) with ncu's launch, occupancy,
+throughput and warp-state sections, and prints the lines that say why a kernel is slow
+(registers, occupancy, active threads per warp).
 
   bench_kokkos.py --lmp build/lmp --workdir DIR [--sizes 32:2000,64:1000,128:400,200:200]
                   [--ncu 64:100] [--stats] [--np 2 --mpirun mpirun] [--var sort=0]
@@ -117,6 +122,43 @@ def ncu_split(lmp, workdir, kk, neigh, n, steps, style, stats, extra_vars):
     return out
 
 
+DETAIL_LINES = re.compile(r"^\s*(Duration|Registers Per Thread|Block Size|Theoretical Occupancy|"
+                          r"Achieved Occupancy|Memory Throughput|DRAM Throughput|Compute \(SM\) "
+                          r"Throughput|L1/TEX Hit Rate|L2 Hit Rate|Warp Cycles Per Issued "
+                          r"Instruction|Avg. Active Threads Per Warp|Block Limit Registers)\b")
+
+
+def ncu_detail(lmp, workdir, kk, neigh, n, steps, style, stats, extra_vars, regex):
+    """ncu's sections for the last 3 launches (of warm + steps + setup) of the kernels
+    matching regex; the whole page goes to a file, the telling lines to stdout."""
+    ncu = shutil.which('ncu')
+    if ncu is None:
+        print('no ncu: --ncu-detail skipped')
+        return
+    skip = max(0, int(extra_vars.get('warm', 0)) + steps - 3)
+    cmd = [ncu, '--kernel-name-base', 'demangled', '--kernel-name', f'regex:{regex}',
+           '--launch-skip', str(skip), '--launch-count', '3']
+    for section in ('LaunchStats', 'Occupancy', 'SpeedOfLight', 'MemoryWorkloadAnalysis',
+                    'WarpStateStats'):
+        cmd += ['--section', section]
+    cmd += [lmp, '-in', 'in.kk_gas', '-log', 'none', '-screen', 'none', '-echo', 'none'] + kk + \
+        ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off', '-var', 'n', str(n), '-var', 'steps',
+         str(steps), '-var', 'style', style, '-var', 'stats', str(stats)] + \
+        [w for k, v in extra_vars.items() for w in ('-var', k, str(v))]
+    r = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=1800)
+    tag = re.sub(r'\W+', '_', regex)
+    path = os.path.join(workdir, f'ncu.detail.{style}.{neigh}.{n}.{tag}.txt')
+    with open(path, 'w') as f:
+        f.write(r.stdout + r.stderr)
+    print(f'\nncu sections, {style} {neigh}, N = {n ** 3}, kernels matching {regex!r}, launches '
+          f'after {skip} (whole page: {path})')
+    for line in r.stdout.splitlines():
+        if re.match(r'^\s{2}\S', line) and '(' in line and ')' in line and 'Section' not in line:
+            print(kernel_label(line.strip()))
+        elif DETAIL_LINES.match(line):
+            print('  ' + ' '.join(line.split()))
+
+
 def parse_size(spec):
     """'n:steps' or 'n:s1/s2' (two runs, s1 < s2): n and the step counts."""
     n, steps = spec.split(':')
@@ -137,6 +179,8 @@ def main():
                     help='rods count their contacts (compute contacts/spherocyl)')
     ap.add_argument('--np', type=int, default=1, help='MPI ranks (all on the one GPU)')
     ap.add_argument('--mpirun', default=shutil.which('mpirun'))
+    ap.add_argument('--ncu-detail', default=None, metavar='REGEX[,REGEX]',
+                    help='ncu sections of the last launches of the kernel matching each REGEX')
     ap.add_argument('--warm', type=int, default=1000,
                     help='steps of the hot run that scrambles the lattice before each run')
     ap.add_argument('--var', action='append', default=[], metavar='NAME=VALUE',
@@ -225,6 +269,13 @@ def main():
             for label, (cnt, ms) in rows:
                 print(f'{label:{w}s} {cnt:8d} {1e3 * ms / steps:9.2f} '
                       f'{100 * ms / total:6.1f}')
+    if a.ncu_detail:
+        n, counts = parse_size(a.sizes.split(',')[0])
+        for case in a.cases.split(','):
+            style, neigh = case.split(':')
+            for regex in a.ncu_detail.split(','):    # one run each: the skip counts matches
+                ncu_detail(a.lmp, a.workdir, kk, neigh, n, counts[-1], style, int(a.stats),
+                           extra_vars, regex)
     return 0
 
 
