@@ -165,6 +165,7 @@ void PairSpherocylHookeKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
     d_firstshear = fix_historyKK->k_firstvalue.template view<DeviceType>();
   }
 
+  search(inum);
   SpherocylPairSums psums;
   const int ev = (eflag_global || vflag_global) ? 1 : 0;
   if (neighflag == FULL) {
@@ -213,6 +214,25 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::check_ext
   if (bad <= 0) return;
   atomKK->sync(Host, TAG_MASK | TYPE_MASK | RADIUS_MASK | SPHEROCYL_SHAPE_MASK);
   extent_error(bad - 1);
+}
+
+/* ----------------------------------------------------------------------
+   the search kernel over all listed pairs; its marks are sized as the neighbor list (new
+   views are zero, as the contact kernel leaves them)
+------------------------------------------------------------------------- */
+
+template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::search(int inum)
+{
+  if (d_touch.extent(0) != d_neighbors.extent(0) || d_touch.extent(1) != d_neighbors.extent(1))
+    d_touch = decltype(d_touch)("pair:touch", d_neighbors.extent(0), d_neighbors.extent(1));
+  if (d_ntouch.extent(0) < d_neighbors.extent(0))
+    d_ntouch = decltype(d_ntouch)("pair:ntouch", d_neighbors.extent(0));
+  if (use_history)
+    Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, TagPairSpherocylHookeSearch<1>>(0, inum),
+                         *this);
+  else
+    Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, TagPairSpherocylHookeSearch<0>>(0, inum),
+                         *this);
 }
 
 /* ----------------------------------------------------------------------
@@ -284,7 +304,45 @@ KOKKOS_INLINE_FUNCTION double PairSpherocylHookeKokkos<DeviceType>::pair_weight(
 }
 
 /* ----------------------------------------------------------------------
-   all contacts of owned rod ii: the loop of PairSpherocylHooke::compute()
+   the search for owned rod ii: mark its listed pairs in contact and count them; a pair that
+   touched at the last step and is apart now ends its history here (the contact kernel does
+   not see it), as the loop of PairSpherocylHooke::compute() does
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+template <int HISTORY>
+KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
+    TagPairSpherocylHookeSearch<HISTORY>, const int ii) const
+{
+  const int i = d_ilist[ii];
+  ContactRod gi;
+  load_rod_shape(rods.rod(i), gi);
+  const int jnum = d_numneigh[i];
+  int n = 0;
+  for (int jj = 0; jj < jnum; jj++) {
+    int j = d_neighbors(i, jj);
+    const double factor_lj = special_lj_kk[j >> SBBITS & 3];
+    j &= NEIGHMASK;
+    const ExtentBoundedRod<typename SpherocylContactViews<DeviceType>::Rod> rj{
+        rods.rod(j), d_ext_type(type(j))};
+    ContactGeom g;
+    double aj[3], hj, radj;
+    if (spherocyl_touch(gi, rj, settings_kk, factor_lj, g, aj, hj, radj)) {
+      d_touch(i, jj) = 1;
+      n++;
+    } else if (HISTORY && d_firsttouch(i, jj)) {
+      d_firsttouch(i, jj) = 0;
+      if (d_coeffs(type(i), type(j)).kt > 0.0)
+        for (int k = 0; k < 3; k++) d_firstshear(i, 3 * jj + k) = 0.0;
+    }
+  }
+  if (n) d_ntouch(i) = n;
+}
+
+/* ----------------------------------------------------------------------
+   the contacts of owned rod ii that the search marked (clearing the marks): the loop of
+   PairSpherocylHooke::compute() over them. The contact is computed again from the same data
+   (its geometry is cheap, a contact rare); this computation decides.
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
@@ -303,14 +361,19 @@ KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
       a_count = d_count;
 
   const int i = d_ilist[ii];
-  // motion read at the first contact; most rods of a gas touch nothing in a step
+  const int ntouch = d_ntouch(i);
+  if (ntouch == 0) return;    // most rods of a gas touch nothing in a step
+  d_ntouch(i) = 0;
   LazyContactRod<typename SpherocylContactViews<DeviceType>::Rod> ri(rods.rod(i));
   const int itype = type(i);
   const int jnum = d_numneigh[i];
 
   double fi[3] = {0.0, 0.0, 0.0}, ti[3] = {0.0, 0.0, 0.0}, count_i = 0.0;
 
-  for (int jj = 0; jj < jnum; jj++) {
+  for (int jj = 0, seen = 0; jj < jnum && seen < ntouch; jj++) {
+    if (!d_touch(i, jj)) continue;
+    d_touch(i, jj) = 0;
+    seen++;
     int j = d_neighbors(i, jj);
     const double factor_lj = special_lj_kk[j >> SBBITS & 3];
     j &= NEIGHMASK;

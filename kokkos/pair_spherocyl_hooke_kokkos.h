@@ -26,6 +26,9 @@ template <class DeviceType> class FixNeighHistoryKokkos;
 // compute exists), onsets and the sums of the contacts now (the steps the compute is due)
 enum { STATS_NONE = 0, STATS_ONSETS = 1, STATS_SUMS = 2 };
 
+// the two kernels of a force call: the search over all listed pairs (geometry only) marks
+// the pairs in contact, the contact kernel computes forces and torques of the marked pairs
+template <int HISTORY> struct TagPairSpherocylHookeSearch {};
 template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int STATS, int EVFLAG>
 struct TagPairSpherocylHookeCompute {};
 
@@ -43,8 +46,14 @@ struct SpherocylPairSums {
   }
 };
 
-// pair_style spherocyl/hooke on Kokkos: one thread per owned rod loops over its neighbours and
-// calls the per-contact kernel of the CPU style (SpherocylKernel::spherocyl_contact). Full
+// pair_style spherocyl/hooke on Kokkos: one thread per owned rod loops over its neighbours,
+// in two kernels. The search tests every listed pair with the geometry of the CPU style's
+// per-contact kernel (SpherocylKernel::spherocyl_touch) and marks the pairs in contact; the
+// contact kernel then calls that per-contact kernel (spherocyl_contact) for the marked pairs
+// of the rods that have any. In a gas a rod has about one listed pair and touches nothing in
+// most steps: the search is the loop over all pairs, and it does not hold the registers of
+// the force, damping and torques (on a GPU 72 against 156 registers per thread, so twice the
+// threads in flight to hide the loads of rod j). Full
 // lists (no atomics, each contact twice) and half lists (atomics on j, each contact once) for
 // frictionless contacts; the contact history (fix neigh/history/kk: friction, contact
 // statistics) needs a half list with newton off, as gran/hooke/history/kk does. The contact
@@ -67,6 +76,8 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   double *contact_counts() override;
   void check_extents_kk();    // public: it holds a device lambda (CUDA)
 
+  template <int HISTORY>
+  KOKKOS_INLINE_FUNCTION void operator()(TagPairSpherocylHookeSearch<HISTORY>, const int) const;
   template <int NEIGHFLAG, int NEWTON_PAIR, int HISTORY, int STATS, int EVFLAG>
   KOKKOS_INLINE_FUNCTION void
   operator()(TagPairSpherocylHookeCompute<NEIGHFLAG, NEWTON_PAIR, HISTORY, STATS, EVFLAG>,
@@ -85,6 +96,12 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   typename AT::t_int_1d_randomread d_numneigh;
   typename AT::t_int_2d d_firsttouch;
   typename KK::t_history d_firstshear;
+
+  // the search's marks, all zero between force calls (the contact kernel clears what it
+  // reads): 1 for a listed pair in contact (shaped as the neighbor list) and the number of
+  // such pairs of each rod
+  Kokkos::View<unsigned char **, typename AT::t_neighbors_2d::array_layout, DeviceType> d_touch;
+  Kokkos::View<int *, DeviceType> d_ntouch;
 
   Kokkos::DualView<SpherocylKernel::ContactCoeffs **, Kokkos::LayoutRight, DeviceType> k_coeffs;
   typename Kokkos::DualView<SpherocylKernel::ContactCoeffs **, Kokkos::LayoutRight,
@@ -105,6 +122,7 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   double special_lj_kk[4];
   FixNeighHistoryKokkos<DeviceType> *fix_historyKK;
 
+  void search(int inum);
   template <int NEIGHFLAG> void launch_half(int inum, bool sums, int ev, SpherocylPairSums &psums);
   template <int NEIGHFLAG, int HISTORY, int STATS, int EVFLAG>
   void launch(int inum, SpherocylPairSums &sums);

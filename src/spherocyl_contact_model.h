@@ -214,6 +214,32 @@ SPHEROCYL_INLINE bool prefilter_passes(const double dx[3], const double ai[3], d
   return (hi == 0.0 && hj == 0.0) || !segments_apart(dx, ai, hi, aj, hj, R);
 }
 
+// The geometry of one contact: whether the axis segments of rod i (its shape, gi) and of
+// rod j come closer than r_i + r_j, with the geometry in g, j's axis in aj and j's half
+// length and radius in hj, radj. Reads rod j's x(k), half_length(), radius() and, only for
+// pairs the cheap bounds leave, axis(a); never its motion. factor 0 (an excluded special
+// pair) never touches. spherocyl_contact below is this and the force; a /kk pair style
+// searches all listed pairs with this alone and computes the few contacts apart.
+template <class J>
+SPHEROCYL_INLINE bool spherocyl_touch(const ContactRod &gi, const J &rj, const ContactSettings &s,
+                                      double factor, ContactGeom &g, double aj[3], double &hj,
+                                      double &radj)
+{
+  const double xj[3] = {rj.x(0), rj.x(1), rj.x(2)};
+  const double dx[3] = {gi.x[0] - xj[0], gi.x[1] - xj[1], gi.x[2] - xj[2]};
+  if (factor == 0.0) return false;
+  if constexpr (is_extent_bounded<J>::value) {
+    if (apart_by_extent_bound(dx, gi.axis, gi.half_length, gi.radius, rj.ext_max)) return false;
+  }
+  hj = rj.half_length();
+  radj = rj.radius();
+  const double R = gi.radius + radj;
+  return prefilter_passes(dx, gi.axis, gi.half_length, gi.half_length + gi.radius, rj, hj,
+                          hj + radj, R, aj) &&
+      contact_geometry(gi.x, gi.axis, gi.half_length, gi.radius, xj, aj, hj, radj, g,
+                       s.blend_sin2);
+}
+
 // One contact: i is the loop's rod (a loaded ContactRod, or a LazyContactRod whose motion is
 // read here for pairs in contact only), J gives rod j's data on demand (x(k), half_length(),
 // radius(), then axis(a) filling a[3], then v(k), omega(k), mass() only for pairs in
@@ -226,26 +252,8 @@ SPHEROCYL_INLINE bool spherocyl_contact(RI &&rod_i, const J &rj, const ContactCo
                                         const ContactSettings &s, double factor, double *shear,
                                         ContactResult &out)
 {
-  const ContactRod &gi = rod_shape(rod_i);
-  const double xj[3] = {rj.x(0), rj.x(1), rj.x(2)};
-  const double dx[3] = {gi.x[0] - xj[0], gi.x[1] - xj[1], gi.x[2] - xj[2]};
-  if constexpr (is_extent_bounded<J>::value) {
-    if (factor == 0.0 ||
-        apart_by_extent_bound(dx, gi.axis, gi.half_length, gi.radius, rj.ext_max)) {
-      if (shear) shear[0] = shear[1] = shear[2] = 0.0;
-      return false;
-    }
-  }
-  const double hj = rj.half_length(), radj = rj.radius();
-  const double R = gi.radius + radj;
-  double aj[3] = {0.0, 0.0, 0.0};
-  bool touching = factor != 0.0 &&
-      prefilter_passes(dx, gi.axis, gi.half_length, gi.half_length + gi.radius, rj, hj,
-                       hj + radj, R, aj);
-  if (touching)
-    touching = contact_geometry(gi.x, gi.axis, gi.half_length, gi.radius, xj, aj, hj, radj,
-                                out.g, s.blend_sin2);
-  if (!touching) {
+  double aj[3] = {0.0, 0.0, 0.0}, hj = 0.0, radj = 0.0;
+  if (!spherocyl_touch(rod_shape(rod_i), rj, s, factor, out.g, aj, hj, radj)) {
     if (shear) shear[0] = shear[1] = shear[2] = 0.0;
     return false;
   }

@@ -1,7 +1,8 @@
 // The exact pre-filter of the per-contact kernel (spherocyl_contact_model.h): none of its
 // lower bounds of the segment distance ever rejects a pair in contact, also for pairs placed
-// a relative 1e-9 inside the contact distance, and spherocyl_contact takes exactly the pairs
-// that contact_geometry takes.
+// a relative 1e-9 inside the contact distance, spherocyl_contact takes exactly the pairs
+// that contact_geometry takes, and spherocyl_touch (the search of the /kk pair style) takes
+// the same pairs with the same geometry.
 #include "spherocyl_contact_model.h"
 
 #include "random_unit.h"
@@ -136,4 +137,41 @@ TEST(Prefilter, PairsAtTheContactDistance)
     }
   }
   EXPECT_GT(tested, 50000);
+}
+
+// spherocyl_touch, the geometry half of spherocyl_contact that the /kk pair style's search
+// runs over all listed pairs: the same verdict and the same geometry, bit for bit, with rod j
+// as it is and behind an extent bound (the largest extent of its type, here 1.5 times its
+// own); an excluded pair (factor 0) never touches.
+TEST(Prefilter, TouchIsTheKernelsGeometry)
+{
+  std::mt19937_64 rng(2016);
+  const ContactCoeffs c = contact_coeffs(1.0e3, 0.9, 0.0, 0.0, 0.0);
+  const ContactSettings s{0, 0, 1, 1.0e-3, 0.0};
+  int in_contact = 0;
+  for (int n = 0; n < 100000; n++) {
+    const Rod i = random_rod(rng, 0.0), j = random_rod(rng, 6.0);
+    const ContactRod gi = load_rod(TestRod{&i});
+    ContactResult out;
+    const bool kernel = spherocyl_contact(gi, TestRod{&j}, c, s, 1.0, nullptr, out);
+    const ExtentBoundedRod<TestRod> bounded{TestRod{&j}, 1.5 * (j.h + j.r)};
+    ContactGeom g, gb, g0;
+    double aj[3], hj, radj;
+    const bool touch = spherocyl_touch(gi, TestRod{&j}, s, 1.0, g, aj, hj, radj);
+    EXPECT_EQ(touch, kernel) << n;
+    EXPECT_EQ(spherocyl_touch(gi, bounded, s, 1.0, gb, aj, hj, radj), kernel) << n;
+    EXPECT_FALSE(spherocyl_touch(gi, TestRod{&j}, s, 0.0, g0, aj, hj, radj)) << n;
+    if (touch && kernel) {
+      EXPECT_EQ(g.delta, out.g.delta) << n;
+      EXPECT_EQ(gb.delta, out.g.delta) << n;
+      for (int k = 0; k < 3; k++) {
+        EXPECT_EQ(g.n[k], out.g.n[k]) << n;
+        EXPECT_EQ(g.c[k], out.g.c[k]) << n;
+      }
+      EXPECT_EQ(hj, j.h);
+      EXPECT_EQ(radj, j.r);
+      in_contact++;
+    }
+  }
+  EXPECT_GT(in_contact, 1000);
 }
