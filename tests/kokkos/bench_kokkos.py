@@ -90,17 +90,22 @@ def kernel_label(name):
     return (kind.group(1) + " " if kind else "") + (label or name[:70])
 
 
+def gas_command(lmp, kk, neigh, n, steps, style, stats, extra_vars):
+    """One silent run of in.kk_gas, as the profiler runs it (in the work directory)."""
+    return [lmp, '-in', 'in.kk_gas', '-log', 'none', '-screen', 'none', '-echo', 'none'] + kk + \
+        ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off', '-var', 'n', str(n), '-var', 'steps',
+         str(steps), '-var', 'style', style, '-var', 'stats', str(stats)] + \
+        [w for k, v in extra_vars.items() for w in ('-var', k, str(v))]
+
+
 def ncu_split(lmp, workdir, kk, neigh, n, steps, style, stats, extra_vars):
     """Per-kernel GPU time of one run (ncu --csv --page raw): {label: (launches, total ms)}."""
     ncu = shutil.which('ncu')
     if ncu is None:
         return None
     cmd = [ncu, '--metrics', 'gpu__time_duration.sum', '--csv', '--page', 'raw',
-           '--kernel-name-base', 'demangled', lmp, '-in', 'in.kk_gas', '-log', 'none',
-           '-screen', 'none', '-echo', 'none'] + kk + \
-        ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off', '-var', 'n', str(n), '-var', 'steps',
-         str(steps), '-var', 'style', style, '-var', 'stats', str(stats)] + \
-        [w for k, v in extra_vars.items() for w in ('-var', k, str(v))]
+           '--kernel-name-base', 'demangled'] + \
+        gas_command(lmp, kk, neigh, n, steps, style, stats, extra_vars)
     r = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=1800)
     text = r.stdout[r.stdout.find('"ID"'):] if '"ID"' in r.stdout else ''
     rows = list(csv.reader(io.StringIO(text)))
@@ -141,10 +146,7 @@ def ncu_detail(lmp, workdir, kk, neigh, n, steps, style, stats, extra_vars, rege
     for section in ('LaunchStats', 'Occupancy', 'SpeedOfLight', 'MemoryWorkloadAnalysis',
                     'WarpStateStats'):
         cmd += ['--section', section]
-    cmd += [lmp, '-in', 'in.kk_gas', '-log', 'none', '-screen', 'none', '-echo', 'none'] + kk + \
-        ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off', '-var', 'n', str(n), '-var', 'steps',
-         str(steps), '-var', 'style', style, '-var', 'stats', str(stats)] + \
-        [w for k, v in extra_vars.items() for w in ('-var', k, str(v))]
+    cmd += gas_command(lmp, kk, neigh, n, steps, style, stats, extra_vars)
     r = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=1800)
     tag = re.sub(r'\W+', '_', regex)
     path = os.path.join(workdir, f'ncu.detail.{style}.{neigh}.{n}.{tag}.txt')
