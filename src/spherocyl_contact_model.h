@@ -225,9 +225,9 @@ SPHEROCYL_INLINE bool spherocyl_touch(const ContactRod &gi, const J &rj, const C
                                       double factor, ContactGeom &g, double aj[3], double &hj,
                                       double &radj)
 {
+  if (factor == 0.0) return false;
   const double xj[3] = {rj.x(0), rj.x(1), rj.x(2)};
   const double dx[3] = {gi.x[0] - xj[0], gi.x[1] - xj[1], gi.x[2] - xj[2]};
-  if (factor == 0.0) return false;
   if constexpr (is_extent_bounded<J>::value) {
     if (apart_by_extent_bound(dx, gi.axis, gi.half_length, gi.radius, rj.ext_max)) return false;
   }
