@@ -20,11 +20,12 @@ throughput and warp-state sections, and prints the lines that say why a kernel i
   bench_kokkos.py --lmp build/lmp --workdir DIR [--sizes 32:2000,64:1000,128:400,200:200]
                   [--ncu 64:100] [--stats] [--np 2 --mpirun mpirun] [--var sort=0]
 
-Every run first scrambles in.kk_gas's lattice with --warm steps (default 1000) of a hot run, then
-starts the measured run from T0 (its Loop line is the one read). From the bare lattice the rods
-(neighbor cutoff 55 mm, lattice spacing 62.5 mm) have almost no listed pairs for the first
-thousand steps and the gas's 1.3 per rod only after some 10^4, so --warm 0 times a nearly
-pair-free gas that the paper's gas never is. --var NAME=VALUE sets any other index variable of
+Each case's lattice is first scrambled by --warm steps (default 1000) of a hot run, whose end
+state (new velocities at T0, zero spin) is saved once per case and size as a restart file; every
+measured run, and every profiled one, starts from it (in.kk_gas -var load), so neither times nor
+profiles the warm-up. From the bare lattice the rods (neighbor cutoff 55 mm, lattice spacing
+62.5 mm) have almost no listed pairs for the first thousand steps and the gas's 1.3 per rod only
+after some 10^4, so --warm 0 times a nearly pair-free gas that the paper's gas never is. --var NAME=VALUE sets any other index variable of
 in.kk_gas for every run, e.g. sort=0 switches off LAMMPS's atom sort (default every 1000 steps).
 """
 import argparse
@@ -134,13 +135,13 @@ DETAIL_LINES = re.compile(r"^\s*(Duration|Registers Per Thread|Block Size|Theore
 
 
 def ncu_detail(lmp, workdir, kk, neigh, n, steps, style, stats, extra_vars, regex):
-    """ncu's sections for the last 3 launches (of warm + steps + setup) of the kernels
+    """ncu's sections for the last 3 launches (of steps + setup) of the kernels
     matching regex; the whole page goes to a file, the telling lines to stdout."""
     ncu = shutil.which('ncu')
     if ncu is None:
         print('no ncu: --ncu-detail skipped')
         return
-    skip = max(0, int(extra_vars.get('warm', 0)) + steps - 3)
+    skip = max(0, steps - 3)
     cmd = [ncu, '--kernel-name-base', 'demangled', '--kernel-name', f'regex:{regex}',
            '--launch-skip', str(skip), '--launch-count', '3']
     for section in ('LaunchStats', 'Occupancy', 'SpeedOfLight', 'MemoryWorkloadAnalysis',
@@ -159,6 +160,36 @@ def ncu_detail(lmp, workdir, kk, neigh, n, steps, style, stats, extra_vars, rege
             print(kernel_label(line.strip()))
         elif DETAIL_LINES.match(line):
             print('  ' + ' '.join(line.split()))
+
+
+class WarmStates:
+    """The saved end of each (style, n) warm-up, made on first use (in.kk_gas -var save)."""
+
+    def __init__(self, a, kk, extra_vars):
+        self.a, self.kk, self.extra_vars, self.files = a, kk, extra_vars, {}
+
+    def run_vars(self, style, neigh, n):
+        """in.kk_gas variables of a run of this case that starts from its warm state."""
+        if self.a.warm == 0:
+            return dict(self.extra_vars, warm=0)
+        name = f'warm_{style}_{n}_{self.a.warm}'    # if-comparable: letters, digits, '_'
+        if name not in self.files:
+            t0 = time.time()
+            tl.run_lmp(self.a.lmp, 'in.kk_gas', self.a.workdir, log=f'log.{name}', echo='none',
+                       timeout=1800, nprocs=self.a.np, mpirun=self.a.mpirun,
+                       extra=self.kk + ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off'],
+                       variables={'n': n, 'style': style, **self.extra_vars,
+                                  'warm': self.a.warm, 'save': name})
+            if not os.path.exists(os.path.join(self.a.workdir, name)):
+                raise SystemExit(f'the warm-up of {style} at n = {n} wrote no {name}')
+            print(f'(warm-up of {style}, N = {n ** 3}, {self.a.warm} steps, saved as {name}: '
+                  f'{time.time() - t0:.1f} s)', flush=True)
+            self.files[name] = os.path.join(self.a.workdir, name)
+        return dict(self.extra_vars, warm=0, load=name)
+
+    def remove(self):
+        for path in self.files.values():
+            os.remove(path)
 
 
 def parse_size(spec):
@@ -189,10 +220,11 @@ def main():
                     help='an index variable of in.kk_gas for every run (repeatable)')
     a = ap.parse_args()
     extra_vars = dict(v.split('=', 1) for v in a.var)
-    if any(k in ('n', 'steps', 'style', 'stats', 'warm') for k in extra_vars):
-        raise SystemExit('--var cannot set n, steps, style, stats or warm: use --sizes, '
-                         '--cases, --stats, --warm')
-    extra_vars['warm'] = a.warm
+    if any(k in ('n', 'steps', 'style', 'stats', 'warm', 'save', 'load') for k in extra_vars):
+        raise SystemExit('--var cannot set n, steps, style, stats, warm, save or load: use '
+                         '--sizes, --cases, --stats, --warm')
+    if a.warm < 0:
+        raise SystemExit('--warm must be >= 0')
     a.lmp = os.path.abspath(a.lmp)
     kk = tl.kokkos_args(a.lmp)
     if kk is None:
@@ -208,7 +240,11 @@ def main():
     except OSError:
         base = 'n/a (no nvidia-smi)'
     print(f'GPU memory in use before the runs: {base} MiB')
-    print('in.kk_gas variables: ' + ' '.join(f'{k}={v}' for k, v in extra_vars.items()))
+    start = (f'each case from the saved end of a {a.warm}-step warm-up' if a.warm else
+             'from the bare lattice: --warm 0')
+    print('in.kk_gas variables: ' + ' '.join(f'{k}={v}' for k, v in extra_vars.items()) +
+          f' ({start})')
+    warm = WarmStates(a, kk, extra_vars)
     print(f'{"style":7s} {"neigh":5s} {"N":>9s} {"steps":>6s} {"loop s":>9s} '
           f'{"ms/step":>9s} {"particle-steps/s":>17s} {"peak MiB":>9s}')
     marginal = []
@@ -216,6 +252,7 @@ def main():
         n, counts = parse_size(size)
         for case in a.cases.split(','):
             style, neigh = case.split(':')
+            run_vars = warm.run_vars(style, neigh, n)
             loops = []
             for steps in counts:
                 log = f'log.bench.{style}.{neigh}.{n}.{steps}'
@@ -225,7 +262,7 @@ def main():
                            nprocs=a.np, mpirun=a.mpirun,
                            extra=kk + ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off'],
                            variables={'n': n, 'steps': steps, 'style': style,
-                                      'stats': int(a.stats), **extra_vars})
+                                      'stats': int(a.stats), **run_vars})
                 mon.stop = True
                 mon.join()
                 t, s, natoms = loop_time(os.path.join(a.workdir, log))
@@ -247,8 +284,9 @@ def main():
         n, counts = parse_size(a.ncu)
         for case in a.cases.split(','):
             style, neigh = case.split(':')
+            run_vars = warm.run_vars(style, neigh, n)
             runs = [ncu_split(a.lmp, a.workdir, kk, neigh, n, steps, style, int(a.stats),
-                              extra_vars) for steps in counts]
+                              run_vars) for steps in counts]
             if not all(runs):
                 continue
             if len(runs) == 2:    # the kernels of the s2 - s1 extra steps alone
@@ -275,9 +313,11 @@ def main():
         n, counts = parse_size(a.sizes.split(',')[0])
         for case in a.cases.split(','):
             style, neigh = case.split(':')
+            run_vars = warm.run_vars(style, neigh, n)
             for regex in a.ncu_detail.split(','):    # one run each: the skip counts matches
                 ncu_detail(a.lmp, a.workdir, kk, neigh, n, counts[-1], style, int(a.stats),
-                           extra_vars, regex)
+                           run_vars, regex)
+    warm.remove()
     return 0
 
 
