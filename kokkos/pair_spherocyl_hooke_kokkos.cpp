@@ -217,6 +217,53 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::check_ext
 }
 
 /* ----------------------------------------------------------------------
+   the listed pairs as one flat array, made again whenever the list is (neighbor->ago == 0:
+   LAMMPS sorts and exchanges atoms only then): pair p is rod d_pair_i(p)'s listed neighbor
+   d_pair_jj(p), the list's entry d_pair_j(p) (j with its special bits). A thread per pair
+   instead of per rod: with about one listed pair per rod, a warp's loop over each rod's
+   pairs ran as often as the longest list of its 32 rods, most lanes idle.
+------------------------------------------------------------------------- */
+
+template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::flatten_pairs(int inum)
+{
+  const auto ilist = d_ilist;
+  const auto numneigh = d_numneigh;
+  const auto neighbors = d_neighbors;
+  if ((int) d_pair_start.extent(0) < inum + 1)
+    d_pair_start = decltype(d_pair_start)("pair:pair_start", inum + 1);
+  const auto start = d_pair_start;
+  int total = 0;
+  Kokkos::parallel_scan(
+      Kokkos::RangePolicy<DeviceType>(0, inum),
+      KOKKOS_LAMBDA(const int ii, int &sum, const bool final) {
+        if (final) start(ii) = sum;
+        sum += numneigh[ilist[ii]];
+      },
+      total);
+  npairs = total;
+  pairs_inum = inum;
+  pairs_list = d_neighbors.data();
+  if ((int) d_pair_i.extent(0) < npairs) {
+    const int n = npairs + npairs / 8 + 64;    // headroom: the next lists are a bit longer
+    using Pairs = decltype(d_pair_i);
+    d_pair_i = Pairs(Kokkos::view_alloc("pair:pair_i", Kokkos::WithoutInitializing), n);
+    d_pair_jj = Pairs(Kokkos::view_alloc("pair:pair_jj", Kokkos::WithoutInitializing), n);
+    d_pair_j = Pairs(Kokkos::view_alloc("pair:pair_j", Kokkos::WithoutInitializing), n);
+  }
+  const auto pi = d_pair_i, pjj = d_pair_jj, pj = d_pair_j;
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<DeviceType>(0, inum), KOKKOS_LAMBDA(const int ii) {
+        const int i = ilist[ii];
+        const int jnum = numneigh[i];
+        for (int jj = 0, p = start(ii); jj < jnum; jj++, p++) {
+          pi(p) = i;
+          pjj(p) = jj;
+          pj(p) = neighbors(i, jj);
+        }
+      });
+}
+
+/* ----------------------------------------------------------------------
    the search kernel over all listed pairs; its marks are sized as the neighbor list (new
    views are zero, as the contact kernel leaves them)
 ------------------------------------------------------------------------- */
@@ -227,12 +274,15 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::search(in
     d_touch = decltype(d_touch)("pair:touch", d_neighbors.extent(0), d_neighbors.extent(1));
   if (d_ntouch.extent(0) < d_neighbors.extent(0))
     d_ntouch = decltype(d_ntouch)("pair:ntouch", d_neighbors.extent(0));
+  // (the list is the same between builds: a new inum or storage is only a safeguard)
+  if (neighbor->ago == 0 || npairs < 0 || inum != pairs_inum || d_neighbors.data() != pairs_list)
+    flatten_pairs(inum);
   if (use_history)
-    Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, TagPairSpherocylHookeSearch<1>>(0, inum),
-                         *this);
+    Kokkos::parallel_for(
+        Kokkos::RangePolicy<DeviceType, TagPairSpherocylHookeSearch<1>>(0, npairs), *this);
   else
-    Kokkos::parallel_for(Kokkos::RangePolicy<DeviceType, TagPairSpherocylHookeSearch<0>>(0, inum),
-                         *this);
+    Kokkos::parallel_for(
+        Kokkos::RangePolicy<DeviceType, TagPairSpherocylHookeSearch<0>>(0, npairs), *this);
 }
 
 /* ----------------------------------------------------------------------
@@ -304,39 +354,35 @@ KOKKOS_INLINE_FUNCTION double PairSpherocylHookeKokkos<DeviceType>::pair_weight(
 }
 
 /* ----------------------------------------------------------------------
-   the search for owned rod ii: mark its listed pairs in contact and count them; a pair that
-   touched at the last step and is apart now ends its history here (the contact kernel does
-   not see it), as the loop of PairSpherocylHooke::compute() does
+   the search for listed pair p: mark it if in contact and count it for its rod i; a pair
+   that touched at the last step and is apart now ends its history here (the contact kernel
+   does not see it), as the loop of PairSpherocylHooke::compute() does
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
 template <int HISTORY>
 KOKKOS_INLINE_FUNCTION void PairSpherocylHookeKokkos<DeviceType>::operator()(
-    TagPairSpherocylHookeSearch<HISTORY>, const int ii) const
+    TagPairSpherocylHookeSearch<HISTORY>, const int p) const
 {
-  const int i = d_ilist[ii];
+  const int i = d_pair_i(p);
+  const int jj = d_pair_jj(p);
+  int j = d_pair_j(p);
+  const double factor_lj = special_lj_kk[j >> SBBITS & 3];
+  j &= NEIGHMASK;
   ContactRod gi;
   load_rod_shape(rods.rod(i), gi);
-  const int jnum = d_numneigh[i];
-  int n = 0;
-  for (int jj = 0; jj < jnum; jj++) {
-    int j = d_neighbors(i, jj);
-    const double factor_lj = special_lj_kk[j >> SBBITS & 3];
-    j &= NEIGHMASK;
-    const ExtentBoundedRod<typename SpherocylContactViews<DeviceType>::Rod> rj{
-        rods.rod(j), d_ext_type(type(j))};
-    ContactGeom g;
-    double aj[3], hj, radj;
-    if (spherocyl_touch(gi, rj, settings_kk, factor_lj, g, aj, hj, radj)) {
-      d_touch(i, jj) = 1;
-      n++;
-    } else if (HISTORY && d_firsttouch(i, jj)) {
-      d_firsttouch(i, jj) = 0;
-      if (d_coeffs(type(i), type(j)).kt > 0.0)
-        for (int k = 0; k < 3; k++) d_firstshear(i, 3 * jj + k) = 0.0;
-    }
+  const ExtentBoundedRod<typename SpherocylContactViews<DeviceType>::Rod> rj{
+      rods.rod(j), d_ext_type(type(j))};
+  ContactGeom g;
+  double aj[3], hj, radj;
+  if (spherocyl_touch(gi, rj, settings_kk, factor_lj, g, aj, hj, radj)) {
+    d_touch(i, jj) = 1;
+    Kokkos::atomic_add(&d_ntouch(i), 1);    // rare: pairs in contact only
+  } else if (HISTORY && d_firsttouch(i, jj)) {
+    d_firsttouch(i, jj) = 0;
+    if (d_coeffs(type(i), type(j)).kt > 0.0)
+      for (int k = 0; k < 3; k++) d_firstshear(i, 3 * jj + k) = 0.0;
   }
-  if (n) d_ntouch(i) = n;
 }
 
 /* ----------------------------------------------------------------------

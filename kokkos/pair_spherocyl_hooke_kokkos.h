@@ -46,20 +46,20 @@ struct SpherocylPairSums {
   }
 };
 
-// pair_style spherocyl/hooke on Kokkos: one thread per owned rod loops over its neighbours,
-// in two kernels. The search tests every listed pair with the geometry of the CPU style's
-// per-contact kernel (SpherocylKernel::spherocyl_touch) and marks the pairs in contact; the
-// contact kernel then calls that per-contact kernel (spherocyl_contact) for the marked pairs
-// of the rods that have any. In a gas a rod has about one listed pair and touches nothing in
-// most steps: the search is the loop over all pairs, and it does not hold the registers of
-// the force, damping and torques (on a GPU 72 against 156 registers per thread, so twice the
-// threads in flight to hide the loads of rod j). Full
-// lists (no atomics, each contact twice) and half lists (atomics on j, each contact once) for
-// frictionless contacts; the contact history (fix neigh/history/kk: friction, contact
-// statistics) needs a half list with newton off, as gran/hooke/history/kk does. The contact
-// statistics stay on the device: onsets added to a device total in every force call, the
-// contacts now and overlaps reduced into a device view only on the steps a contacts compute
-// is due (Compute::matchstep), read by the compute only when it is invoked.
+// pair_style spherocyl/hooke on Kokkos, in two kernels. The search, a thread per listed pair
+// (the list flattened once per neighbor build), tests every pair with the geometry of the CPU
+// style's per-contact kernel (SpherocylKernel::spherocyl_touch) and marks the pairs in
+// contact; the contact kernel, a thread per owned rod, then calls that per-contact kernel
+// (spherocyl_contact) for the marked pairs of the rods that have any. In a gas a rod has
+// about one listed pair and touches nothing in most steps: the search is the loop over all
+// pairs, and it does not hold the registers of the force, damping and torques (on a GPU 72
+// against 156 registers per thread, so twice the threads in flight to hide the loads of rod
+// j). Full lists (no atomics, each contact twice) and half lists (atomics on j, each contact
+// once) for frictionless contacts; the contact history (fix neigh/history/kk: friction,
+// contact statistics) needs a half list with newton off, as gran/hooke/history/kk does. The
+// contact statistics stay on the device: onsets added to a device total in every force call,
+// the contacts now and overlaps reduced into a device view only on the steps a contacts
+// compute is due (Compute::matchstep), read by the compute only when it is invoked.
 template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocylHooke {
  public:
   typedef DeviceType device_type;
@@ -74,7 +74,8 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   double init_one(int, int) override;
   SpherocylKernel::ContactStats contact_stats() override;
   double *contact_counts() override;
-  void check_extents_kk();    // public: it holds a device lambda (CUDA)
+  void check_extents_kk();    // public: these two hold device lambdas (CUDA)
+  void flatten_pairs(int inum);
 
   template <int HISTORY>
   KOKKOS_INLINE_FUNCTION void operator()(TagPairSpherocylHookeSearch<HISTORY>, const int) const;
@@ -102,6 +103,12 @@ template <class DeviceType> class PairSpherocylHookeKokkos : public PairSpherocy
   // such pairs of each rod
   Kokkos::View<unsigned char **, typename AT::t_neighbors_2d::array_layout, DeviceType> d_touch;
   Kokkos::View<int *, DeviceType> d_ntouch;
+
+  // the listed pairs in one array, for the search's thread per pair (flatten_pairs): rod i,
+  // the index jj in its list and the list's entry j; npairs < 0 until the first flattening
+  Kokkos::View<int *, DeviceType> d_pair_start, d_pair_i, d_pair_jj, d_pair_j;
+  int npairs = -1, pairs_inum = -1;
+  const int *pairs_list = nullptr;    // the neighbor list's storage when flattened
 
   Kokkos::DualView<SpherocylKernel::ContactCoeffs **, Kokkos::LayoutRight, DeviceType> k_coeffs;
   typename Kokkos::DualView<SpherocylKernel::ContactCoeffs **, Kokkos::LayoutRight,
