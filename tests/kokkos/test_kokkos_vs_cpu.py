@@ -7,7 +7,9 @@ statistics on (compute contacts/spherocyl), the pairs in contact and the contact
 every thermo step are the same numbers on both, the mean overlap agrees to the tolerance.
 Shapes: all rods alike (fix nve/fincham/kk then takes one mass and inertia), a third of
 them shorter in the same type (per atom), and two types of two shapes; and rods of another
-shape that fix deposit adds during a run, under gravity and in contact (in.kk_deposit)."""
+shape that fix deposit adds during a run, under gravity and in contact (in.kk_deposit). The
+case 'between' deletes 5 % of the rods and runs 'run 0' between two halves of the run: the
+/kk pair style's flattened list (and every other cache) must follow the new atoms."""
 import os
 import shutil
 import sys
@@ -61,7 +63,8 @@ def main():
                         ('friction', {'kt': 8.0e5, 'mu': 0.5}),
                         ('stats', {'kt': 0.0, 'mu': 0.0, 'stats': 'yes'}),
                         ('mixed', {'kt': 0.0, 'mu': 0.0, 'shapes': 'mixed'}),
-                        ('types', {'kt': 8.0e5, 'mu': 0.5, 'shapes': 'types'})):
+                        ('types', {'kt': 8.0e5, 'mu': 0.5, 'shapes': 'types'}),
+                        ('between', {'kt': 8.0e5, 'mu': 0.5, 'between': 'yes'})):
         base = {'n': a.n, 'steps': a.steps, **extra}
         tl.run_lmp(a.lmp, 'in.kk_dense', a.workdir, log=f'log.cpu.{case}', echo='none',
                    variables={**base, 'out': f'dump.cpu.{case}'}, timeout=1800)
