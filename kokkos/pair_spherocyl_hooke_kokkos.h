@@ -52,9 +52,9 @@ struct SpherocylPairSums {
 // contact; the contact kernel, a thread per owned rod, then calls that per-contact kernel
 // (spherocyl_contact) for the marked pairs of the rods that have any. In a gas a rod has
 // about one listed pair and touches nothing in most steps: the search is the loop over all
-// pairs, and it does not hold the registers of the force, damping and torques (on a GPU 72
-// against 156 registers per thread, so twice the threads in flight to hide the loads of rod
-// j). Full lists (no atomics, each contact twice) and half lists (atomics on j, each contact
+// pairs, and it does not hold the registers of the force, damping and torques (on sm_90 62
+// against 156 registers per thread: more threads in flight to hide the loads of rod j).
+// Full lists (no atomics, each contact twice) and half lists (atomics on j, each contact
 // once) for frictionless contacts; the contact history (fix neigh/history/kk: friction,
 // contact statistics) needs a half list with newton off, as gran/hooke/history/kk does. The
 // contact statistics stay on the device: onsets added to a device total in every force call,

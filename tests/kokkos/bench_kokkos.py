@@ -25,8 +25,9 @@ state (new velocities at T0, zero spin) is saved once per case and size as a res
 measured run, and every profiled one, starts from it (in.kk_gas -var load), so neither times nor
 profiles the warm-up. From the bare lattice the rods (neighbor cutoff 55 mm, lattice spacing
 62.5 mm) have almost no listed pairs for the first thousand steps and the gas's 1.3 per rod only
-after some 10^4, so --warm 0 times a nearly pair-free gas that the paper's gas never is. --var NAME=VALUE sets any other index variable of
-in.kk_gas for every run, e.g. sort=0 switches off LAMMPS's atom sort (default every 1000 steps).
+after some 10^4, so --warm 0 times a nearly pair-free gas that the paper's gas never is.
+--var NAME=VALUE sets any other index variable of in.kk_gas for every run, e.g. sort=0 switches
+off LAMMPS's atom sort (default every 1000 steps).
 """
 import argparse
 import collections
