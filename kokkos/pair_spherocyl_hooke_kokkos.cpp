@@ -229,8 +229,8 @@ template <class DeviceType> void PairSpherocylHookeKokkos<DeviceType>::flatten_p
   const auto ilist = d_ilist;
   const auto numneigh = d_numneigh;
   const auto neighbors = d_neighbors;
-  if ((int) d_pair_start.extent(0) < inum + 1)
-    d_pair_start = decltype(d_pair_start)("pair:pair_start", inum + 1);
+  if ((int) d_pair_start.extent(0) < inum)
+    d_pair_start = decltype(d_pair_start)("pair:pair_start", inum);
   const auto start = d_pair_start;
   int total = 0;
   Kokkos::parallel_scan(

@@ -100,6 +100,13 @@ def gas_command(lmp, kk, neigh, n, steps, style, stats, extra_vars):
         [w for k, v in extra_vars.items() for w in ('-var', k, str(v))]
 
 
+def run_gas(a, kk, neigh, log, variables):
+    """One run of in.kk_gas in the work directory, as the timings run it (log file log)."""
+    tl.run_lmp(a.lmp, 'in.kk_gas', a.workdir, log=log, echo='none', timeout=1800, nprocs=a.np,
+               mpirun=a.mpirun, extra=kk + ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off'],
+               variables=variables)
+
+
 def ncu_split(lmp, workdir, kk, neigh, n, steps, style, stats, extra_vars):
     """Per-kernel GPU time of one run (ncu --csv --page raw): {label: (launches, total ms)}."""
     ncu = shutil.which('ncu')
@@ -176,11 +183,9 @@ class WarmStates:
         name = f'warm_{style}_{n}_{self.a.warm}'    # if-comparable: letters, digits, '_'
         if name not in self.files:
             t0 = time.time()
-            tl.run_lmp(self.a.lmp, 'in.kk_gas', self.a.workdir, log=f'log.{name}', echo='none',
-                       timeout=1800, nprocs=self.a.np, mpirun=self.a.mpirun,
-                       extra=self.kk + ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off'],
-                       variables={'n': n, 'style': style, **self.extra_vars,
-                                  'warm': self.a.warm, 'save': name})
+            run_gas(self.a, self.kk, neigh, f'log.{name}',
+                    {'n': n, 'style': style, **self.extra_vars, 'warm': self.a.warm,
+                     'save': name})
             if not os.path.exists(os.path.join(self.a.workdir, name)):
                 raise SystemExit(f'the warm-up of {style} at n = {n} wrote no {name}')
             print(f'(warm-up of {style}, N = {n ** 3}, {self.a.warm} steps, saved as {name}: '
@@ -259,11 +264,8 @@ def main():
                 log = f'log.bench.{style}.{neigh}.{n}.{steps}'
                 mon = GpuMemory()
                 mon.start()
-                tl.run_lmp(a.lmp, 'in.kk_gas', a.workdir, log=log, echo='none', timeout=1800,
-                           nprocs=a.np, mpirun=a.mpirun,
-                           extra=kk + ['-pk', 'kokkos', 'neigh', neigh, 'newton', 'off'],
-                           variables={'n': n, 'steps': steps, 'style': style,
-                                      'stats': int(a.stats), **run_vars})
+                run_gas(a, kk, neigh, log, {'n': n, 'steps': steps, 'style': style,
+                                            'stats': int(a.stats), **run_vars})
                 mon.stop = True
                 mon.join()
                 t, s, natoms = loop_time(os.path.join(a.workdir, log))
